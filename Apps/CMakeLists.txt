@@ -1,0 +1,13 @@
+# Command-line tools. None of them needs a display.
+add_executable(cvrender cvrender.cxx)
+target_link_libraries(cvrender PRIVATE
+  CurvilinearVolume::IO
+  CurvilinearVolume::RayCast
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::CommonSystem)
+
+add_executable(cvexample cvexample.cxx)
+target_link_libraries(cvexample PRIVATE
+  CurvilinearVolume::ExampleData
+  VTK::IOXML)

@@ -1,0 +1,55 @@
+# Curvilinear Volume: direct ray casting of vtkStructuredGrid for VTK and ParaView.
+#
+# Built against ParaView 5.11's bundled VTK (Debian's paraview-dev). The VTK modules
+# under Filters/ and Data/ are scanned and built here; the ParaView plugin under Plugin/
+# wraps them. Command-line tools live in Apps/, integration tests in Testing/.
+cmake_minimum_required(VERSION 3.16)
+project(CurvilinearVolume VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+# ParaView's CMake config needs Python's targets before it is found (platform notes).
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
+find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingViews)
+
+include(CTest)
+set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects")
+
+# Real datasets shipped beside the checkout (../shared/data); tests that need them are
+# skipped when they are absent.
+set(CURVILINEAR_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data"
+  CACHE PATH "Folder with the real curvilinear datasets (bluntfin, combustor)")
+
+vtk_module_find_modules(curvilinear_module_files
+  "${CMAKE_CURRENT_SOURCE_DIR}/Filters"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Data")
+vtk_module_scan(
+  MODULE_FILES     ${curvilinear_module_files}
+  REQUEST_MODULES  CurvilinearVolume::RayCast
+                   CurvilinearVolume::IO
+                   CurvilinearVolume::ExampleData
+  PROVIDES_MODULES curvilinear_modules
+  ENABLE_TESTS     "${BUILD_TESTING}")
+vtk_module_build(
+  MODULES                   ${curvilinear_modules}
+  INSTALL_EXPORT            CurvilinearVolume
+  TEST_DATA_TARGET          CurvilinearVolume-data
+  TEST_INPUT_DATA_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data")
+
+add_subdirectory(Apps)
+add_subdirectory(Data)
+
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+  ExternalData_add_target(CurvilinearVolume-data)
+endif ()

@@ -1,0 +1,30 @@
+set(classes
+  vtkCurvilinearRayCaster)
+
+set(sources
+  vtkCurvilinearBoundarySurface.cxx
+  vtkCurvilinearTileBins.cxx
+  vtkCurvilinearTransferFunction.cxx)
+
+set(private_headers
+  vtkCurvilinearBoundarySurface.h
+  vtkCurvilinearBricks.h
+  vtkCurvilinearCellLocator.h
+  vtkCurvilinearFrame.h
+  vtkCurvilinearGridView.h
+  vtkCurvilinearRayCamera.h
+  vtkCurvilinearRayMarcher.h
+  vtkCurvilinearShading.h
+  vtkCurvilinearTileBins.h
+  vtkCurvilinearTransferFunction.h
+  vtkCurvilinearTrilinearCell.h)
+
+vtk_module_add_module(CurvilinearVolume::RayCast
+  CLASSES ${classes}
+  SOURCES ${sources}
+  PRIVATE_HEADERS ${private_headers})
+
+# The watertight ray-triangle test relies on a shared edge's edge function being the exact
+# negative in both triangles; fused multiply-adds would break that.
+set_source_files_properties(vtkCurvilinearBoundarySurface.cxx
+  PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -1,0 +1,156 @@
+/**
+ * @file   vtkCurvilinearBoundarySurface.h
+ * @brief  The six boundary faces of a structured grid and where a ray is inside the grid.
+ *
+ * Internal header of CurvilinearVolume::RayCast. Each boundary quad is split into two
+ * triangles along a diagonal fixed in face-local index order, so that coincident faces
+ * (periodic seams, C-grid cuts) produce identical triangles, and rays are intersected with
+ * them by the watertight test of Woop, Benthin and Wald (JCGT 2013): a ray that passes
+ * through a shared edge or vertex hits at least one of the triangles there, so no ray slips
+ * between two faces. Hits at the same depth on the same side are one crossing. Sorted hits
+ * with their sense (entering or leaving) give the intervals of the ray inside the grid,
+ * for any number of re-entries (non-convex grids), together with the boundary cell each
+ * interval starts in. Quads are implicit (face, a, b); the only stored data is one bit per
+ * quad saying which side of its triangles faces out.
+ */
+#ifndef vtkCurvilinearBoundarySurface_h
+#define vtkCurvilinearBoundarySurface_h
+
+#include "vtkCurvilinearGridView.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace vtkCurvilinear
+{
+
+/// A ray crossing the boundary: depth, sense, and the grid cell next to the crossed face.
+struct BoundaryHit
+{
+  double T;
+  bool Entering;
+  long long Cell;
+};
+
+/// A stretch of a ray inside the grid. EntryCell is -1 when the ray starts inside.
+struct RayInterval
+{
+  double T0;
+  double T1;
+  long long EntryCell;
+};
+
+/// Per-ray constants of the watertight ray-triangle test.
+struct WatertightRay
+{
+  Vec3 Origin;
+  int Kx, Ky, Kz;
+  double Sx, Sy, Sz;
+
+  void Set(const Vec3& origin, const Vec3& direction);
+};
+
+/**
+ * Watertight intersection of a ray with triangle (a, b, c). On a hit returns true with the
+ * depth and whether (b - a) x (c - a) faces against the ray direction.
+ */
+bool IntersectTriangle(const WatertightRay& ray, const Vec3& a, const Vec3& b, const Vec3& c,
+  double& t, bool& facesRay);
+
+/**
+ * Turns the crossings of one ray (any order) into the sorted intervals where the ray is
+ * inside the grid, clipped to [tNear, tFar]. hits is reordered. tolerance is the depth
+ * difference below which two crossings of the same sense are the same crossing (a ray
+ * through an edge shared by two triangles).
+ */
+void BuildIntervals(std::vector<BoundaryHit>& hits, double tNear, double tFar, double tolerance,
+  std::vector<RayInterval>& intervals);
+
+class BoundarySurface
+{
+public:
+  /// Enumerates the boundary quads and computes which way each one faces.
+  template <typename GridT>
+  void Build(const GridT& grid);
+
+  long long NumberOfQuads() const { return this->FaceOffsets[6]; }
+
+  /**
+   * Grid point ids of quad q's corners in face-local order (a,b), (a+1,b), (a+1,b+1),
+   * (a,b+1), and the id of the cell behind the quad.
+   */
+  void Quad(long long q, long long corners[4], long long& cell) const;
+
+  /// Whether (c1 - c0) x (c2 - c0) of quad q points into the grid.
+  bool FacesInward(long long q) const
+  {
+    return (this->InwardBits[static_cast<std::size_t>(q >> 6)] >> (q & 63)) & 1u;
+  }
+
+  /**
+   * Intersects quad q's two triangles (corners already loaded) with a ray, appending the
+   * crossings to hits.
+   */
+  void IntersectQuad(long long q, const WatertightRay& ray, const Vec3 corners[4],
+    long long cell, std::vector<BoundaryHit>& hits) const;
+
+  std::size_t MemorySize() const { return this->InwardBits.size() * sizeof(std::uint64_t); }
+
+private:
+  void FaceAxes(int face, int& normalAxis, int& axisA, int& axisB, int& layer) const;
+
+  GridIndexSpace Index;
+  long long FaceOffsets[7] = { 0, 0, 0, 0, 0, 0, 0 };
+  std::vector<std::uint64_t> InwardBits;
+};
+
+//------------------------------------------------------------------------------
+template <typename GridT>
+void BoundarySurface::Build(const GridT& grid)
+{
+  this->Index = grid;
+  this->FaceOffsets[0] = 0;
+  for (int face = 0; face < 6; ++face)
+  {
+    int normalAxis, axisA, axisB, layer;
+    this->FaceAxes(face, normalAxis, axisA, axisB, layer);
+    this->FaceOffsets[face + 1] = this->FaceOffsets[face] +
+      static_cast<long long>(grid.CellDims[axisA]) * grid.CellDims[axisB];
+  }
+  const long long quads = this->NumberOfQuads();
+  this->InwardBits.assign(static_cast<std::size_t>((quads + 63) / 64), 0);
+  for (long long q = 0; q < quads; ++q)
+  {
+    long long corners[4], cell;
+    this->Quad(q, corners, cell);
+    const Vec3 c0 = grid.Point(corners[0]), c1 = grid.Point(corners[1]),
+               c2 = grid.Point(corners[2]), c3 = grid.Point(corners[3]);
+    // The quad's normal (as its first triangle orients it), against the direction from
+    // the face into its cell: the mean of the four cell edges that leave the face.
+    const Vec3 normal = Cross(c2 - c0, c3 - c1);
+    int cellIjk[3];
+    grid.CellIndex(cell, cellIjk);
+    Vec3 x[8];
+    long long ids[8];
+    grid.CornerIds(cellIjk[0], cellIjk[1], cellIjk[2], ids);
+    for (int c = 0; c < 8; ++c)
+    {
+      x[c] = grid.Point(ids[c]);
+    }
+    const Vec3 center = 0.25 * (c0 + c1 + c2 + c3);
+    Vec3 cellCenter;
+    for (int c = 0; c < 8; ++c)
+    {
+      cellCenter = cellCenter + 0.125 * x[c];
+    }
+    const bool inward = Dot(normal, cellCenter - center) > 0.0;
+    if (inward)
+    {
+      this->InwardBits[static_cast<std::size_t>(q >> 6)] |= (std::uint64_t(1) << (q & 63));
+    }
+  }
+}
+
+} // namespace vtkCurvilinear
+
+#endif

@@ -1,0 +1,417 @@
+/**
+ * @file   vtkCurvilinearCellLocator.h
+ * @brief  Finds the cell containing each sample of a ray, using the previous sample's cell.
+ *
+ * Internal header of CurvilinearVolume::RayCast. Consecutive samples of a ray are close, so
+ * the cell of a sample is searched for from the previous one. Four strategies:
+ *
+ * - CellWalk (default): Newton's inverse trilinear map in the current cell, warm-started
+ *   by a first-order prediction from the previous sample; if the parametric coordinates
+ *   leave [0,1]^3, step (or jump, by the whole number of cells the extrapolation says) to
+ *   the neighbour in that direction and repeat (a stencil walk).
+ * - NearestPointHeuristic (the report's method): find the grid point nearest to the sample
+ *   by searching a window of range 1 around the previous nearest point, doubling the range
+ *   while the best point lies on the window's edge; then test the eight cells around it.
+ * - NearestPointFixedStep (the report's small-step variant): as above with the range
+ *   fixed at 1; the caller uses a small step so that one is enough.
+ * - Exhaustive: the nearest grid point over the whole grid, then the cells around it.
+ *
+ * Whatever the strategy, a sample that is not found where it was expected is looked for
+ * in every cell of every brick whose box contains it, so no sample inside the grid is
+ * lost; those fallbacks are counted. Samples outside every cell are reported as such.
+ */
+#ifndef vtkCurvilinearCellLocator_h
+#define vtkCurvilinearCellLocator_h
+
+#include "vtkCurvilinearBricks.h"
+#include "vtkCurvilinearGridView.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vtkCurvilinear
+{
+
+enum class LocatorStrategy
+{
+  CellWalk = 0,
+  NearestPointHeuristic = 1,
+  NearestPointFixedStep = 2,
+  Exhaustive = 3
+};
+
+/// Work counters of one thread; summed over threads after a frame.
+struct LocatorCounters
+{
+  long long CellsVisited = 0;  // cells whose geometry was loaded
+  long long WalkSteps = 0;     // moves from a cell to a neighbour
+  long long GlobalSearches = 0; // samples that needed the brick search
+  long long PointsCompared = 0; // grid points compared by nearest-point searches
+};
+
+template <typename GridT>
+class CellLocator
+{
+public:
+  CellLocator(const GridT& grid, const Bricks& bricks, LocatorStrategy strategy,
+    LocatorCounters& counters)
+    : Grid(grid)
+    , BrickTree(bricks)
+    , Strategy(strategy)
+    , Counters(counters)
+  {
+  }
+
+  /// The next sample starts a new stretch of ray, entering the grid through cell (or
+  /// anywhere if cell is -1).
+  void Restart(long long cell)
+  {
+    this->HasCell = false;
+    this->HasNearestPoint = false;
+    this->HintCell = cell;
+  }
+
+  /// Finds the cell containing p. On success, CellId/Ijk/R describe it.
+  bool Locate(const Vec3& p)
+  {
+    bool found;
+    if (!this->HasCell && this->HintCell >= 0)
+    {
+      int ijk[3];
+      this->Grid.CellIndex(this->HintCell, ijk);
+      this->Load(ijk);
+      this->R = Vec3(0.5, 0.5, 0.5);
+      this->HasInverse = false;
+    }
+    if (!this->HasCell)
+    {
+      found = this->LocateGlobally(p);
+    }
+    else if (this->Strategy == LocatorStrategy::CellWalk)
+    {
+      found = this->Walk(p);
+    }
+    else
+    {
+      found = this->NearestPointSearch(p);
+    }
+    this->LastPoint = p;
+    return found;
+  }
+
+  long long CellId = -1;
+  int Ijk[3] = { 0, 0, 0 };
+  Vec3 R;
+  TrilinearGeometry Geometry;
+  /// Inverse Jacobian near R (at R after a Newton solve; one sample behind on the fast path).
+  Mat3 InverseJacobian;
+  bool HasInverse = false;
+  /// Incremented whenever the current cell changes, so callers can cache per-cell data.
+  long long CellGeneration = 0;
+
+private:
+  void Load(const int ijk[3])
+  {
+    if (this->HasCell && ijk[0] == this->Ijk[0] && ijk[1] == this->Ijk[1] &&
+      ijk[2] == this->Ijk[2])
+    {
+      return;
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Ijk[a] = ijk[a];
+    }
+    this->CellId = this->Grid.CellId(ijk[0], ijk[1], ijk[2]);
+    this->Grid.LoadGeometry(ijk[0], ijk[1], ijk[2], this->Geometry);
+    this->HasCell = true;
+    ++this->CellGeneration;
+    ++this->Counters.CellsVisited;
+  }
+
+  /// Newton in the current cell from R; true if p is inside it.
+  bool SolveInCurrentCell(const Vec3& p, bool& converged)
+  {
+    converged = this->HasInverse && this->SolveByChords(p);
+    if (!converged)
+    {
+      converged = InverseMap(this->Geometry, p, this->R, this->InverseJacobian, this->HasInverse);
+    }
+    return converged && IsInside(this->R);
+  }
+
+  /**
+   * Chord iterations r += J0^-1 (p - X(r)) from R with the inverse Jacobian already at hand
+   * (from the previous sample, or from the neighbouring cell just left: structured grids
+   * vary smoothly). They converge to the exact solution, only more slowly the staler J0
+   * is; a true Newton step refreshes J0 when they are slow. False if they do not settle,
+   * and the caller falls back to the damped Newton of InverseMap.
+   */
+  bool SolveByChords(const Vec3& p)
+  {
+    constexpr int MaxIterations = 6;
+    Vec3 r = this->R;
+    for (int iteration = 0; iteration < MaxIterations; ++iteration)
+    {
+      const Vec3 correction = this->InverseJacobian * (p - this->Geometry.Evaluate(r));
+      r = r + correction;
+      const double size = MaxAbs(correction);
+      if (size < ChordTolerance)
+      {
+        this->R = r;
+        return true;
+      }
+      if (!(MaxAbs(r) < 8.0))
+      {
+        return false; // diverging, or far outside this cell
+      }
+      // Clearly outside this cell: the walk only needs to know which way to go.
+      const double outside = std::max(std::max(-r.X, r.X - 1.0),
+        std::max(std::max(-r.Y, r.Y - 1.0), std::max(-r.Z, r.Z - 1.0)));
+      if (outside > 0.05 && size < 0.1 * outside)
+      {
+        this->R = r;
+        return true;
+      }
+      if (iteration == 2 && !Invert(this->Geometry.Jacobian(r), this->InverseJacobian))
+      {
+        return false;
+      }
+    }
+    return false;
+  }
+
+  bool Walk(const Vec3& p)
+  {
+    if (this->HasInverse)
+    {
+      // First-order prediction from the previous sample.
+      this->R = this->R + this->InverseJacobian * (p - this->LastPoint);
+      this->R = { std::max(-4.0, std::min(5.0, this->R.X)), std::max(-4.0, std::min(5.0, this->R.Y)),
+        std::max(-4.0, std::min(5.0, this->R.Z)) };
+    }
+    return this->WalkFromCurrentCell(p);
+  }
+
+  bool WalkFromCurrentCell(const Vec3& p)
+  {
+    constexpr int MaxSteps = 48;
+    constexpr int MaxJump = 16;
+    long long recent[8];
+    int recentCount = 0;
+    for (int step = 0; step < MaxSteps; ++step)
+    {
+      bool converged;
+      if (this->SolveInCurrentCell(p, converged))
+      {
+        return true;
+      }
+      int next[3];
+      bool moved = false;
+      for (int a = 0; a < 3; ++a)
+      {
+        int move = 0;
+        const double r = this->R[a];
+        if (r < -InsideTolerance)
+        {
+          move = converged ? std::max(-MaxJump, static_cast<int>(std::floor(r))) : -1;
+        }
+        else if (r > 1.0 + InsideTolerance)
+        {
+          move = converged ? std::min(MaxJump, static_cast<int>(std::floor(r))) : 1;
+        }
+        next[a] = std::max(0, std::min(this->Grid.CellDims[a] - 1, this->Ijk[a] + move));
+        moved = moved || next[a] != this->Ijk[a];
+      }
+      if (!moved)
+      {
+        break; // p lies beyond the grid's index boundary from here
+      }
+      const long long nextId = this->Grid.CellId(next[0], next[1], next[2]);
+      if (std::find(recent, recent + recentCount, nextId) != recent + recentCount)
+      {
+        break; // going round in circles (folded or collapsed cells)
+      }
+      recent[step % 8] = nextId;
+      recentCount = std::min(recentCount + 1, 8);
+      for (int a = 0; a < 3; ++a)
+      {
+        this->R[a] -= next[a] - this->Ijk[a];
+        this->R[a] = std::max(-4.0, std::min(5.0, this->R[a]));
+      }
+      this->Load(next);
+      ++this->Counters.WalkSteps;
+    }
+    return this->LocateGlobally(p);
+  }
+
+  /// The report's locator: nearest grid point, then the eight cells sharing it.
+  bool NearestPointSearch(const Vec3& p)
+  {
+    if (!this->HasNearestPoint)
+    {
+      this->NearestPointOfCurrentCell(p);
+    }
+    if (this->Strategy == LocatorStrategy::Exhaustive)
+    {
+      this->SearchNearestPoint(p, 0, 0, 0, this->Grid.PointDims[0] - 1,
+        this->Grid.PointDims[1] - 1, this->Grid.PointDims[2] - 1);
+    }
+    else
+    {
+      const bool widen = this->Strategy == LocatorStrategy::NearestPointHeuristic;
+      const int largest =
+        std::max(this->Grid.PointDims[0], std::max(this->Grid.PointDims[1], this->Grid.PointDims[2]));
+      for (int range = 1;; range *= 2)
+      {
+        const int* c = this->NearestPoint;
+        int lo[3], hi[3];
+        bool onEdge = false;
+        for (int a = 0; a < 3; ++a)
+        {
+          lo[a] = std::max(0, c[a] - range);
+          hi[a] = std::min(this->Grid.PointDims[a] - 1, c[a] + range);
+        }
+        this->SearchNearestPoint(p, lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
+        for (int a = 0; a < 3; ++a)
+        {
+          onEdge = onEdge || (this->NearestPoint[a] == lo[a] && lo[a] > 0) ||
+            (this->NearestPoint[a] == hi[a] && hi[a] < this->Grid.PointDims[a] - 1);
+        }
+        if (!widen || !onEdge || range >= largest)
+        {
+          break;
+        }
+      }
+    }
+    // The containing hexahedron among the (up to) eight cells around the nearest point.
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      int cell[3];
+      bool valid = true;
+      for (int a = 0; a < 3; ++a)
+      {
+        cell[a] = this->NearestPoint[a] - (((corner >> a) & 1) ? 1 : 0);
+        valid = valid && cell[a] >= 0 && cell[a] < this->Grid.CellDims[a];
+      }
+      if (!valid)
+      {
+        continue;
+      }
+      this->Load(cell);
+      this->R = Vec3(0.5, 0.5, 0.5);
+      bool converged;
+      if (this->SolveInCurrentCell(p, converged))
+      {
+        return true;
+      }
+    }
+    // Not around the nearest point (skewed cells): walk from there.
+    return this->WalkFromCurrentCell(p);
+  }
+
+  void NearestPointOfCurrentCell(const Vec3& p)
+  {
+    this->SearchNearestPoint(p, this->Ijk[0], this->Ijk[1], this->Ijk[2], this->Ijk[0] + 1,
+      this->Ijk[1] + 1, this->Ijk[2] + 1);
+    this->HasNearestPoint = true;
+  }
+
+  void SearchNearestPoint(const Vec3& p, int i0, int j0, int k0, int i1, int j1, int k1)
+  {
+    double best = HUGE_VAL;
+    for (int k = k0; k <= k1; ++k)
+    {
+      for (int j = j0; j <= j1; ++j)
+      {
+        for (int i = i0; i <= i1; ++i)
+        {
+          const Vec3 d = this->Grid.Point(this->Grid.PointId(i, j, k)) - p;
+          const double distance = Dot(d, d);
+          if (distance < best)
+          {
+            best = distance;
+            this->NearestPoint[0] = i;
+            this->NearestPoint[1] = j;
+            this->NearestPoint[2] = k;
+          }
+        }
+      }
+    }
+    this->Counters.PointsCompared +=
+      static_cast<long long>(i1 - i0 + 1) * (j1 - j0 + 1) * (k1 - k0 + 1);
+  }
+
+  /// Every cell of every brick whose box holds p, tested exhaustively (robust Newton).
+  bool LocateGlobally(const Vec3& p)
+  {
+    ++this->Counters.GlobalSearches;
+    const bool found = this->BrickTree.VisitBricksContaining(p, [this, &p](long long brick) {
+      int lo[3], hi[3];
+      this->BrickTree.CellRange(brick, lo, hi);
+      for (int k = lo[2]; k < hi[2]; ++k)
+      {
+        for (int j = lo[1]; j < hi[1]; ++j)
+        {
+          for (int i = lo[0]; i < hi[0]; ++i)
+          {
+            if (this->CellBoxContains(i, j, k, p))
+            {
+              const int ijk[3] = { i, j, k };
+              this->Load(ijk);
+              if (InverseMapInside(this->Geometry, p, this->R, this->InverseJacobian,
+                    this->HasInverse))
+              {
+                return true;
+              }
+            }
+          }
+        }
+      }
+      return false;
+    });
+    if (found && this->Strategy != LocatorStrategy::CellWalk)
+    {
+      this->NearestPointOfCurrentCell(p);
+    }
+    return found;
+  }
+
+  bool CellBoxContains(int i, int j, int k, const Vec3& p) const
+  {
+    long long ids[8];
+    this->Grid.CornerIds(i, j, k, ids);
+    Vec3 lo(HUGE_VAL, HUGE_VAL, HUGE_VAL), hi(-HUGE_VAL, -HUGE_VAL, -HUGE_VAL);
+    for (long long id : ids)
+    {
+      const Vec3 x = this->Grid.Point(id);
+      for (int a = 0; a < 3; ++a)
+      {
+        lo[a] = std::min(lo[a], x[a]);
+        hi[a] = std::max(hi[a], x[a]);
+      }
+    }
+    const double margin = 1e-9 * (hi[0] - lo[0] + hi[1] - lo[1] + hi[2] - lo[2]);
+    for (int a = 0; a < 3; ++a)
+    {
+      if (p[a] < lo[a] - margin || p[a] > hi[a] + margin)
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  const GridT& Grid;
+  const Bricks& BrickTree;
+  LocatorStrategy Strategy;
+  LocatorCounters& Counters;
+  bool HasCell = false;
+  long long HintCell = -1;
+  Vec3 LastPoint;
+  bool HasNearestPoint = false;
+  int NearestPoint[3] = { 0, 0, 0 };
+};
+
+} // namespace vtkCurvilinear
+
+#endif

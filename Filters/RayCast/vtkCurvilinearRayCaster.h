@@ -1,0 +1,251 @@
+/**
+ * @class   vtkCurvilinearRayCaster
+ * @brief   CPU ray caster that renders a vtkStructuredGrid directly, without resampling.
+ *
+ * vtkCurvilinearRayCaster is the rendering core of the Curvilinear Volume project. It
+ * casts one ray per pixel through a curvilinear (boundary-fitted) structured grid and
+ * integrates the emission-absorption model of the grid's own trilinear field: no
+ * tetrahedralization, no resampling to an image. It needs neither OpenGL nor ParaView,
+ * so the command-line renderer, the tests and in-situ code use it directly;
+ * vtkCurvilinearVolumeMapper is the thin layer that shows its image in a vtkRenderer.
+ *
+ * Per frame it finds, for every pixel, where the ray is inside the grid by intersecting
+ * it with the grid's boundary faces (watertight, so no ray slips between faces, and
+ * correct for non-convex grids that a ray leaves and re-enters); which parts of the ray
+ * can see non-transparent bricks of cells; then it samples those parts, locating each
+ * sample's cell from the previous sample's (see LocatorStrategy), interpolating the field
+ * trilinearly (point data) or taking the cell value (cell data), mapping it through the
+ * volume property's transfer functions with opacity corrected for the step, shading it
+ * with Phong's model and the scalar gradient as normal, and compositing front to back
+ * until the ray is opaque.
+ *
+ * Work is split over image tiles with vtkSMPTools; every pixel is computed independently,
+ * so the image does not depend on the number of threads. Nothing is recomputed between
+ * frames that did not change it: the grid's acceleration structures are rebuilt only when
+ * the grid or the array changes, the brick visibility only when the transfer functions
+ * change, and an unchanged frame returns the previous image.
+ *
+ * The image is premultiplied RGBA in float, row 0 at the bottom (VTK image order).
+ *
+ * @sa vtkCurvilinearVolumeMapper
+ */
+#ifndef vtkCurvilinearRayCaster_h
+#define vtkCurvilinearRayCaster_h
+
+#include "vtkCurvilinearVolumeRayCastModule.h" // for export macro
+#include "vtkObject.h"
+#include "vtkSmartPointer.h" // for members
+
+#include <memory> // for std::unique_ptr
+#include <string> // for std::string
+
+class vtkCamera;
+class vtkFloatArray;
+class vtkLightCollection;
+class vtkStructuredGrid;
+class vtkVolumeProperty;
+
+class VTKCURVILINEARVOLUMERAYCAST_EXPORT vtkCurvilinearRayCaster : public vtkObject
+{
+public:
+  static vtkCurvilinearRayCaster* New();
+  vtkTypeMacro(vtkCurvilinearRayCaster, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// How the cell containing each sample is found.
+  enum LocatorStrategies
+  {
+    /// Newton from the previous sample's cell, stepping to neighbours (default).
+    CELL_WALK = 0,
+    /// The report's nearest-grid-point search with a heuristically widened range.
+    NEAREST_POINT_HEURISTIC = 1,
+    /// The report's nearest-grid-point search, range 1, with a small fixed step.
+    NEAREST_POINT_FIXED_STEP = 2,
+    /// Nearest grid point over the whole grid for every sample (for measurements only).
+    EXHAUSTIVE = 3
+  };
+
+  /// Same values as vtkVolumeMapper's blend modes.
+  enum BlendModes
+  {
+    COMPOSITE_BLEND = 0,
+    MAXIMUM_INTENSITY_BLEND = 1,
+    MINIMUM_INTENSITY_BLEND = 2
+  };
+
+  ///@{
+  /// The grid to render. Its arrays are read in place, never copied when they hold float
+  /// or double values.
+  void SetInputData(vtkStructuredGrid* grid);
+  vtkStructuredGrid* GetInput();
+  ///@}
+
+  ///@{
+  /**
+   * The array to render: its name (empty for the active scalars of ArrayAssociation), its
+   * association (vtkDataObject::FIELD_ASSOCIATION_POINTS, the default, interpolated
+   * trilinearly; or FIELD_ASSOCIATION_CELLS, constant in each cell) and the component
+   * (default 0; -1 renders the magnitude).
+   */
+  vtkSetStdStringFromCharMacro(ArrayName);
+  vtkGetCharFromStdStringMacro(ArrayName);
+  vtkSetMacro(ArrayAssociation, int);
+  vtkGetMacro(ArrayAssociation, int);
+  vtkSetClampMacro(ArrayComponent, int, -1, VTK_INT_MAX);
+  vtkGetMacro(ArrayComponent, int);
+  ///@}
+
+  ///@{
+  /// Transfer functions, unit distance and shading coefficients (component 0 is used).
+  void SetVolumeProperty(vtkVolumeProperty* property);
+  vtkVolumeProperty* GetVolumeProperty();
+  ///@}
+
+  ///@{
+  /// The camera (VTK conventions) and the lights; without lights a headlight is used.
+  void SetCamera(vtkCamera* camera);
+  vtkCamera* GetCamera();
+  void SetLights(vtkLightCollection* lights);
+  vtkLightCollection* GetLights();
+  ///@}
+
+  ///@{
+  /// Image size in pixels (default 256 x 256).
+  vtkSetVector2Macro(ImageSize, int);
+  vtkGetVector2Macro(ImageSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * Width over height of the viewport the camera projects onto. 0 (the default) means
+   * ImageSize[0] / ImageSize[1]; a mapper rendering at reduced resolution sets the
+   * viewport's own aspect so that the reduced image lines up with the geometry.
+   */
+  vtkSetClampMacro(ViewportAspect, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ViewportAspect, double);
+  ///@}
+
+  ///@{
+  /**
+   * Distance from the camera, along the view direction, of the plane where rays start
+   * (default 0: at the camera). A mapper sets the near clipping plane here.
+   */
+  vtkSetClampMacro(NearPlaneDistance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(NearPlaneDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Optional per-pixel end of each ray (world distance along the ray, one value per pixel
+   * in image order), e.g. from the depth buffer of opaque geometry. Null for no limit.
+   */
+  void SetRayEndDistances(vtkFloatArray* distances);
+  vtkFloatArray* GetRayEndDistances();
+  ///@}
+
+  ///@{
+  /**
+   * Distance between samples along a ray in world units. 0 (the default) chooses it from
+   * the grid: half the median cell size (cube root of the cell volume).
+   */
+  vtkSetClampMacro(SampleDistance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(SampleDistance, double);
+  ///@}
+
+  ///@{
+  /// Point location strategy (default CELL_WALK).
+  vtkSetClampMacro(LocatorStrategy, int, CELL_WALK, EXHAUSTIVE);
+  vtkGetMacro(LocatorStrategy, int);
+  ///@}
+
+  ///@{
+  /// Opacity at which a ray stops (default 0.995: the light left is at most 0.5%).
+  vtkSetClampMacro(EarlyTerminationThreshold, double, 0.0, 1.0);
+  vtkGetMacro(EarlyTerminationThreshold, double);
+  ///@}
+
+  ///@{
+  /// Composite (default), maximum or minimum intensity.
+  vtkSetClampMacro(BlendMode, int, COMPOSITE_BLEND, MINIMUM_INTENSITY_BLEND);
+  vtkGetMacro(BlendMode, int);
+  ///@}
+
+  ///@{
+  /**
+   * Skip stretches of rays that see only bricks of cells which the opacity function makes
+   * transparent (default on). It never changes the image, only the time.
+   */
+  vtkSetMacro(EmptySpaceSkipping, bool);
+  vtkGetMacro(EmptySpaceSkipping, bool);
+  vtkBooleanMacro(EmptySpaceSkipping, bool);
+  ///@}
+
+  /**
+   * Renders a frame. Returns false, with an error naming the problem (see
+   * GetErrorMessage()), when the grid, the array or the settings cannot be rendered.
+   */
+  bool Render();
+
+  /// The last image: ImageSize[0] * ImageSize[1] tuples of premultiplied RGBA.
+  vtkFloatArray* GetImage();
+
+  /// Why the last Render() failed (empty after a successful one).
+  const std::string& GetErrorMessage() const { return this->ErrorMessage; }
+
+  /// Sample distance used by the last frame (the automatic one if SampleDistance is 0).
+  double GetEffectiveSampleDistance() const;
+
+  /// Timings and counts of the last frame.
+  struct Statistics
+  {
+    double PrepareSeconds = 0.0; // acceleration structures built for this frame
+    double RenderSeconds = 0.0;  // casting the rays
+    bool Cached = false;          // nothing changed: the previous image was returned
+    long long Rays = 0;
+    long long Samples = 0;
+    long long RaysTerminatedEarly = 0;
+    long long CellsVisited = 0;
+    long long WalkSteps = 0;
+    long long GlobalSearches = 0;
+    long long PointsCompared = 0;
+    long long BoundaryTests = 0;
+    long long AccelerationBytes = 0; // memory of the structures kept between frames
+  };
+  const Statistics& GetStatistics() const { return this->LastStatistics; }
+
+  /**
+   * Selects a threaded vtkSMPTools backend when the process still uses the Sequential one
+   * (Debian's VTK default) and VTK_SMP_BACKEND_IN_USE does not say otherwise.
+   * Returns the backend in use.
+   */
+  static std::string UseThreadedBackend();
+
+protected:
+  vtkCurvilinearRayCaster();
+  ~vtkCurvilinearRayCaster() override;
+
+  std::string ArrayName;
+  int ArrayAssociation;
+  int ArrayComponent = 0;
+  int ImageSize[2] = { 256, 256 };
+  double ViewportAspect = 0.0;
+  double NearPlaneDistance = 0.0;
+  double SampleDistance = 0.0;
+  int LocatorStrategy = CELL_WALK;
+  double EarlyTerminationThreshold = 0.995;
+  int BlendMode = COMPOSITE_BLEND;
+  bool EmptySpaceSkipping = true;
+
+private:
+  vtkCurvilinearRayCaster(const vtkCurvilinearRayCaster&) = delete;
+  void operator=(const vtkCurvilinearRayCaster&) = delete;
+
+  bool Fail(const std::string& message);
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+  std::string ErrorMessage;
+  Statistics LastStatistics;
+};
+
+#endif

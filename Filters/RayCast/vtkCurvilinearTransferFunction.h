@@ -1,0 +1,104 @@
+/**
+ * @file   vtkCurvilinearTransferFunction.h
+ * @brief  Exact, fast evaluation of a volume property's colour and opacity functions.
+ *
+ * Internal header of CurvilinearVolume::RayCast. vtkColorTransferFunction and
+ * vtkPiecewiseFunction are too slow to call per sample and their GetTable() quantises.
+ * When a function is piecewise linear in RGB (the usual case, and what scene files
+ * describe) its nodes are copied and evaluated exactly, with a bucket table that finds the
+ * segment in one step. Other functions (midpoint/sharpness edits, HSV/Lab/diverging colour
+ * spaces) are sampled densely into such a piecewise linear function instead. The opacity
+ * function also answers the largest opacity over a scalar range, which is exact for a
+ * piecewise linear function and tells which bricks are transparent.
+ */
+#ifndef vtkCurvilinearTransferFunction_h
+#define vtkCurvilinearTransferFunction_h
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+class vtkColorTransferFunction;
+class vtkPiecewiseFunction;
+
+namespace vtkCurvilinear
+{
+
+/// y(x) with Channels values per node, linear between nodes.
+template <int Channels>
+class PiecewiseLinear
+{
+public:
+  using Value = std::array<double, Channels>;
+
+  /// Nodes must be sorted by x. Outside the node range the end values apply if clamping,
+  /// else below/above (zero by default).
+  void Set(std::vector<double> x, std::vector<Value> y, bool clamping);
+  void SetOutOfRangeValues(const Value& below, const Value& above)
+  {
+    this->Below = below;
+    this->Above = above;
+  }
+
+  Value Evaluate(double x) const
+  {
+    if (!(x >= this->X.front()))
+    {
+      return this->Below;
+    }
+    if (x >= this->X.back())
+    {
+      return x == this->X.back() ? this->Y.back() : this->Above;
+    }
+    int bucket = static_cast<int>((x - this->X.front()) * this->BucketScale);
+    bucket = bucket < 0 ? 0 : (bucket >= Buckets ? Buckets - 1 : bucket);
+    std::size_t segment = this->BucketSegment[bucket];
+    while (segment > 0 && x < this->X[segment])
+    {
+      --segment; // x rounded into the next bucket
+    }
+    while (x >= this->X[segment + 1])
+    {
+      ++segment;
+    }
+    const double x0 = this->X[segment], x1 = this->X[segment + 1];
+    const double f = x1 > x0 ? (x - x0) / (x1 - x0) : 0.0;
+    Value result;
+    for (int c = 0; c < Channels; ++c)
+    {
+      result[c] = this->Y[segment][c] + f * (this->Y[segment + 1][c] - this->Y[segment][c]);
+    }
+    return result;
+  }
+
+  /// Largest value of channel c over [low, high] (exact: maxima are at ends or nodes).
+  double Maximum(double low, double high, int c = 0) const;
+
+  bool Empty() const { return this->X.empty(); }
+
+private:
+  static constexpr int Buckets = 512;
+  std::vector<double> X;
+  std::vector<Value> Y;
+  Value Below{};
+  Value Above{};
+  double BucketScale = 0.0;
+  std::vector<std::size_t> BucketSegment;
+};
+
+/// Colour (RGB) and opacity of a scalar, from a volume property's component 0.
+struct TransferFunction
+{
+  PiecewiseLinear<3> Color;
+  PiecewiseLinear<1> Opacity;
+
+  /// Copies vtkColorTransferFunction nodes (exactly when they are linear in RGB).
+  void SetColor(vtkColorTransferFunction* color);
+  /// Gray functions give r = g = b.
+  void SetGray(vtkPiecewiseFunction* gray);
+  void SetOpacity(vtkPiecewiseFunction* opacity);
+};
+
+} // namespace vtkCurvilinear
+
+#endif

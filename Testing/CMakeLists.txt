@@ -1,0 +1,19 @@
+# Integration tests: the command-line renderer on scene files, checked with numpy.
+# Module unit and image tests live beside their modules (Filters/*/Testing).
+set(curvilinear_test_env
+  "CVRENDER=$<TARGET_FILE:cvrender>"
+  "CVEXAMPLE=$<TARGET_FILE:cvexample>"
+  "CURVILINEAR_BUILD=${CMAKE_BINARY_DIR}"
+  "CURVILINEAR_SOURCE=${CMAKE_SOURCE_DIR}"
+  "CURVILINEAR_SHARED_DATA=${CURVILINEAR_SHARED_DATA}"
+  "PYTHONDONTWRITEBYTECODE=1")
+
+function (curvilinear_add_python_test name script)
+  add_test(NAME "${name}"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${script}" ${ARGN})
+  set_tests_properties("${name}" PROPERTIES
+    ENVIRONMENT "${curvilinear_test_env}"
+    SKIP_RETURN_CODE 125)
+endfunction ()
+
+curvilinear_add_python_test(CLI.ExampleScene test_example_scene.py)

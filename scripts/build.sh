@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Sets up the machine if needed, then configures and builds the project in $BUILD_DIR
+# (default: build/ in the checkout).
+set -euo pipefail
+top=$(cd "$(dirname "$0")/.." && pwd)
+build=${BUILD_DIR:-$top/build}
+
+"$top/scripts/setup.sh"
+if [ ! -f "$build/build.ninja" ]; then
+  cmake -G Ninja -S "$top" -B "$build" -DCMAKE_BUILD_TYPE=Release \
+    -DPython3_EXECUTABLE=/usr/bin/python3
+fi
+cmake --build "$build" -j "$(nproc)"

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Sets up and builds if needed, then runs every test. OpenGL tests need a display: the
+# whole ctest run goes under Xvfb (retried once, as xvfb-run sometimes fails to start).
+set -euo pipefail
+top=$(cd "$(dirname "$0")/.." && pwd)
+build=${BUILD_DIR:-$top/build}
+
+"$top/scripts/build.sh"
+cd "$build"
+run_ctest() {
+  xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j "$(nproc)" "$@"
+}
+if ! run_ctest "$@"; then
+  echo "run-tests: retrying the failed tests once"
+  run_ctest --rerun-failed "$@"
+fi
