@@ -11,3 +11,13 @@ add_executable(cvexample cvexample.cxx)
 target_link_libraries(cvexample PRIVATE
   CurvilinearVolume::ExampleData
   VTK::IOXML)
+
+# Benchmark (prints figures; not a test).
+add_executable(cvbench cvbench.cxx)
+target_link_libraries(cvbench PRIVATE
+  CurvilinearVolume::ExampleData
+  CurvilinearVolume::RayCast
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::CommonSystem
+  VTK::RenderingCore)

@@ -13,8 +13,9 @@ namespace vtkCurvilinear
 void WatertightRay::Set(const Vec3& origin, const Vec3& direction)
 {
   this->Origin = origin;
-  const double ax = std::fabs(direction.X), ay = std::fabs(direction.Y),
-               az = std::fabs(direction.Z);
+  this->Direction = direction;
+  const double ax = std::fabs(direction[0]), ay = std::fabs(direction[1]),
+               az = std::fabs(direction[2]);
   this->Kz = (ax > ay) ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
   this->Kx = (this->Kz + 1) % 3;
   this->Ky = (this->Kx + 1) % 3;
@@ -29,7 +30,7 @@ void WatertightRay::Set(const Vec3& origin, const Vec3& direction)
 
 //------------------------------------------------------------------------------
 bool IntersectTriangle(const WatertightRay& ray, const Vec3& a, const Vec3& b, const Vec3& c,
-  double& t, bool& facesRay)
+  double& t, double barycentric[3], bool& facesRay)
 {
   const Vec3 A = a - ray.Origin, B = b - ray.Origin, C = c - ray.Origin;
   const int kx = ray.Kx, ky = ray.Ky, kz = ray.Kz;
@@ -39,12 +40,20 @@ bool IntersectTriangle(const WatertightRay& ray, const Vec3& a, const Vec3& b, c
   double U = Cx * By - Cy * Bx;
   double V = Ax * Cy - Ay * Cx;
   double W = Bx * Ay - By * Ax;
-  if (U == 0.0 || V == 0.0 || W == 0.0)
+  // On an edge in double precision: decide with more bits, as the paper does, but one
+  // edge function at a time, so that the triangle across the edge (which computes the
+  // exact negative) decides the same way.
+  using Wide = long double;
+  if (U == 0.0)
   {
-    // On an edge in double precision: decide with more bits, as the paper does.
-    using Wide = long double;
     U = static_cast<double>(Wide(Cx) * Wide(By) - Wide(Cy) * Wide(Bx));
+  }
+  if (V == 0.0)
+  {
     V = static_cast<double>(Wide(Ax) * Wide(Cy) - Wide(Ay) * Wide(Cx));
+  }
+  if (W == 0.0)
+  {
     W = static_cast<double>(Wide(Bx) * Wide(Ay) - Wide(By) * Wide(Ax));
   }
   if ((U < 0.0 || V < 0.0 || W < 0.0) && (U > 0.0 || V > 0.0 || W > 0.0))
@@ -58,6 +67,9 @@ bool IntersectTriangle(const WatertightRay& ray, const Vec3& a, const Vec3& b, c
   }
   const double Az = ray.Sz * A[kz], Bz = ray.Sz * B[kz], Cz = ray.Sz * C[kz];
   t = (U * Az + V * Bz + W * Cz) / det;
+  barycentric[0] = U / det;
+  barycentric[1] = V / det;
+  barycentric[2] = W / det;
   // det = -(n . D) / |D_kz| for n = (b - a) x (c - a), whichever axis kz is.
   facesRay = det > 0.0;
   return true;
@@ -191,19 +203,72 @@ void BoundarySurface::Quad(long long q, long long corners[4], long long& cell) c
 }
 
 //------------------------------------------------------------------------------
+bool RefineOnPatch(const Vec3& origin, const Vec3& direction, const Vec3 corners[4], double& t,
+  double u, double v)
+{
+  // B(u, v) = c0 + u e1 + v e3 + u v twist, corners in face order (0,0) (1,0) (1,1) (0,1).
+  const Vec3 e1 = corners[1] - corners[0], e3 = corners[3] - corners[0];
+  const Vec3 twist = corners[2] - corners[3] - corners[1] + corners[0];
+  const double size = MaxAbs(e1) + MaxAbs(e3) + 1e-300;
+  double tt = t;
+  for (int iteration = 0; iteration < 8; ++iteration)
+  {
+    const Vec3 patch = corners[0] + u * e1 + v * e3 + (u * v) * twist;
+    const Vec3 residual = origin + tt * direction - patch;
+    if (MaxAbs(residual) <= 1e-12 * size)
+    {
+      break;
+    }
+    // Jacobian of the residual in (t, u, v): columns d, -dB/du, -dB/dv.
+    Mat3 jacobian;
+    jacobian.Col[0] = direction;
+    jacobian.Col[1] = -1.0 * (e1 + v * twist);
+    jacobian.Col[2] = -1.0 * (e3 + u * twist);
+    Mat3 inverse;
+    if (!Invert(jacobian, inverse))
+    {
+      return false; // the ray runs along the patch
+    }
+    const Vec3 step = inverse * residual;
+    tt -= step[0];
+    u -= step[1];
+    v -= step[2];
+  }
+  const Vec3 residual = origin + tt * direction - (corners[0] + u * e1 + v * e3 + (u * v) * twist);
+  constexpr double margin = 1e-6;
+  if (!(MaxAbs(residual) <= 1e-9 * size) || u < -margin || u > 1 + margin || v < -margin ||
+    v > 1 + margin || !(std::fabs(tt - t) <= size))
+  {
+    return false;
+  }
+  t = tt;
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void BoundarySurface::IntersectQuad(long long q, const WatertightRay& ray,
   const Vec3 corners[4], long long cell, std::vector<BoundaryHit>& hits) const
 {
   const bool inward = this->FacesInward(q);
-  double t;
-  bool facesRay;
-  if (IntersectTriangle(ray, corners[0], corners[1], corners[2], t, facesRay))
+  // Face-local (u, v) of the corners of the two triangles: (c0, c1, c2) and (c0, c2, c3).
+  static const int triangles[2][3] = { { 0, 1, 2 }, { 0, 2, 3 } };
+  static const double uv[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+  for (const auto& triangle : triangles)
   {
-    hits.push_back({ t, facesRay != inward, cell });
-  }
-  if (IntersectTriangle(ray, corners[0], corners[2], corners[3], t, facesRay))
-  {
-    hits.push_back({ t, facesRay != inward, cell });
+    double t, weights[3];
+    bool facesRay;
+    if (IntersectTriangle(ray, corners[triangle[0]], corners[triangle[1]], corners[triangle[2]],
+          t, weights, facesRay))
+    {
+      double u = 0.0, v = 0.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        u += weights[c] * uv[triangle[c]][0];
+        v += weights[c] * uv[triangle[c]][1];
+      }
+      RefineOnPatch(ray.Origin, ray.Direction, corners, t, u, v);
+      hits.push_back({ t, facesRay != inward, cell });
+    }
   }
 }
 

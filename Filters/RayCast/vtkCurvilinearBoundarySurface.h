@@ -7,7 +7,8 @@
  * (periodic seams, C-grid cuts) produce identical triangles, and rays are intersected with
  * them by the watertight test of Woop, Benthin and Wald (JCGT 2013): a ray that passes
  * through a shared edge or vertex hits at least one of the triangles there, so no ray slips
- * between two faces. Hits at the same depth on the same side are one crossing. Sorted hits
+ * between two faces. Each hit is then moved from the triangles onto the quad's bilinear
+ * patch, the cells' true face. Hits at the same depth on the same side are one crossing. Sorted hits
  * with their sense (entering or leaving) give the intervals of the ray inside the grid,
  * for any number of re-entries (non-convex grids), together with the boundary cell each
  * interval starts in. Quads are implicit (face, a, b); the only stored data is one bit per
@@ -44,6 +45,7 @@ struct RayInterval
 struct WatertightRay
 {
   Vec3 Origin;
+  Vec3 Direction;
   int Kx, Ky, Kz;
   double Sx, Sy, Sz;
 
@@ -52,10 +54,22 @@ struct WatertightRay
 
 /**
  * Watertight intersection of a ray with triangle (a, b, c). On a hit returns true with the
- * depth and whether (b - a) x (c - a) faces against the ray direction.
+ * depth, the barycentric coordinates of the hit (weights of a, b, c) and whether
+ * (b - a) x (c - a) faces against the ray direction.
  */
 bool IntersectTriangle(const WatertightRay& ray, const Vec3& a, const Vec3& b, const Vec3& c,
-  double& t, bool& facesRay);
+  double& t, double barycentric[3], bool& facesRay);
+
+/**
+ * Moves a hit found on a quad's triangles onto the quad's bilinear patch, the true face
+ * of the trilinear cells: Newton on o + t d = B(u, v) from the triangle hit (t, u, v).
+ * The triangles only decide that (and roughly where) the ray crosses, which keeps the
+ * crossing watertight; the depth comes from the patch, so that a ray's stretch inside the
+ * grid is exactly where the cells are. Returns false, leaving t, if Newton does not settle
+ * on the patch (the caller keeps the triangle's depth).
+ */
+bool RefineOnPatch(const Vec3& origin, const Vec3& direction, const Vec3 corners[4], double& t,
+  double u, double v);
 
 /**
  * Turns the crossings of one ray (any order) into the sorted intervals where the ray is

@@ -33,15 +33,13 @@ struct Box
   float Max[3] = { -std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(),
     -std::numeric_limits<float>::max() };
 
-  void Add(const Vec3& p)
+  /// The float box around a double box, rounded outwards so it contains it.
+  void Set(const Vec3& lo, const Vec3& hi)
   {
     for (int a = 0; a < 3; ++a)
     {
-      // Round outwards: the float box must contain the double point.
-      const float down = std::nextafter(static_cast<float>(p[a]), -HUGE_VALF);
-      const float up = std::nextafter(static_cast<float>(p[a]), HUGE_VALF);
-      this->Min[a] = std::min(this->Min[a], down);
-      this->Max[a] = std::max(this->Max[a], up);
+      this->Min[a] = std::nextafter(static_cast<float>(lo[a]), -HUGE_VALF);
+      this->Max[a] = std::nextafter(static_cast<float>(hi[a]), HUGE_VALF);
     }
   }
   void Add(const Box& b)
@@ -54,8 +52,8 @@ struct Box
   }
   bool Contains(const Vec3& p) const
   {
-    return p.X >= this->Min[0] && p.X <= this->Max[0] && p.Y >= this->Min[1] &&
-      p.Y <= this->Max[1] && p.Z >= this->Min[2] && p.Z <= this->Max[2];
+    return p[0] >= this->Min[0] && p[0] <= this->Max[0] && p[1] >= this->Min[1] &&
+      p[1] <= this->Max[1] && p[2] >= this->Min[2] && p[2] <= this->Max[2];
   }
   /// Slab test: the ray's parameter range inside the box, false when it misses.
   bool Intersect(const Vec3& origin, const Vec3& inverseDirection, double& t0, double& t1) const
@@ -175,17 +173,23 @@ void Bricks::BuildGeometry(const GridT& grid)
   {
     int lo[3], hi[3];
     this->CellRange(brick, lo, hi);
-    Box& box = this->Boxes[static_cast<std::size_t>(brick)];
+    Vec3 low(HUGE_VAL, HUGE_VAL, HUGE_VAL), high(-HUGE_VAL, -HUGE_VAL, -HUGE_VAL);
     for (int k = lo[2]; k <= hi[2]; ++k)
     {
       for (int j = lo[1]; j <= hi[1]; ++j)
       {
         for (int i = lo[0]; i <= hi[0]; ++i)
         {
-          box.Add(grid.Point(grid.PointId(i, j, k)));
+          const Vec3 x = grid.Point(grid.PointId(i, j, k));
+          for (int a = 0; a < 3; ++a)
+          {
+            low[a] = std::min(low[a], x[a]);
+            high[a] = std::max(high[a], x[a]);
+          }
         }
       }
     }
+    this->Boxes[static_cast<std::size_t>(brick)].Set(low, high);
   }
   this->Nodes.clear();
   this->Nodes.reserve(static_cast<std::size_t>(2 * this->NumberOfBricks()));

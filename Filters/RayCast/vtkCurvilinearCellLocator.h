@@ -165,8 +165,8 @@ private:
         return false; // diverging, or far outside this cell
       }
       // Clearly outside this cell: the walk only needs to know which way to go.
-      const double outside = std::max(std::max(-r.X, r.X - 1.0),
-        std::max(std::max(-r.Y, r.Y - 1.0), std::max(-r.Z, r.Z - 1.0)));
+      const double outside = std::max(std::max(-r[0], r[0] - 1.0),
+        std::max(std::max(-r[1], r[1] - 1.0), std::max(-r[2], r[2] - 1.0)));
       if (outside > 0.05 && size < 0.1 * outside)
       {
         this->R = r;
@@ -186,8 +186,8 @@ private:
     {
       // First-order prediction from the previous sample.
       this->R = this->R + this->InverseJacobian * (p - this->LastPoint);
-      this->R = { std::max(-4.0, std::min(5.0, this->R.X)), std::max(-4.0, std::min(5.0, this->R.Y)),
-        std::max(-4.0, std::min(5.0, this->R.Z)) };
+      this->R = { std::max(-4.0, std::min(5.0, this->R[0])), std::max(-4.0, std::min(5.0, this->R[1])),
+        std::max(-4.0, std::min(5.0, this->R[2])) };
     }
     return this->WalkFromCurrentCell(p);
   }

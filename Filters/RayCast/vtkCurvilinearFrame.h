@@ -205,7 +205,7 @@ private:
       spans.push_back({ tNear, tFar });
       return true;
     }
-    const Vec3 inverse(1.0 / direction.X, 1.0 / direction.Y, 1.0 / direction.Z);
+    const Vec3 inverse(1.0 / direction[0], 1.0 / direction[1], 1.0 / direction[2]);
     const auto& visible = *this->Inputs.VisibleBricks;
     for (int n = this->Boxes.Begin(tile); n < this->Boxes.End(tile); ++n)
     {

@@ -85,8 +85,8 @@ struct GridView : GridIndexSpace
   Vec3 Point(long long id) const
   {
     const PointT* x = this->Points + 3 * id;
-    return { static_cast<double>(x[0]) - this->Origin.X,
-      static_cast<double>(x[1]) - this->Origin.Y, static_cast<double>(x[2]) - this->Origin.Z };
+    return { static_cast<double>(x[0]) - this->Origin[0],
+      static_cast<double>(x[1]) - this->Origin[1], static_cast<double>(x[2]) - this->Origin[2] };
   }
 
   double Scalar(long long id) const

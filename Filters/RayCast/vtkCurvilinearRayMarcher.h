@@ -101,10 +101,12 @@ public:
       }
       for (std::size_t s = firstSpan; s < spans.size() && spans[s].T0 <= interval.T1; ++s)
       {
-        const long long m0 =
-          std::max(0LL, static_cast<long long>(std::ceil((spans[s].T0 - interval.T0) / h - 0.5)));
-        const long long m1 = std::min(
-          n - 1, static_cast<long long>(std::floor((spans[s].T1 - interval.T0) / h - 0.5)));
+        // Sample indices whose midpoints fall in the span (clipped to the interval first,
+        // as spans may be unbounded).
+        const double s0 = std::max(spans[s].T0, interval.T0) - interval.T0;
+        const double s1 = std::min(spans[s].T1, interval.T1) - interval.T0;
+        const long long m0 = std::max(0LL, static_cast<long long>(std::ceil(s0 / h - 0.5)));
+        const long long m1 = std::min(n - 1, static_cast<long long>(std::floor(s1 / h - 0.5)));
         for (long long m = m0; m <= m1; ++m)
         {
           const double t = interval.T0 + (m + 0.5) * h;

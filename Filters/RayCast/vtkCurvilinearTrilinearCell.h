@@ -22,38 +22,36 @@ namespace vtkCurvilinear
 
 struct Vec3
 {
-  double X = 0.0, Y = 0.0, Z = 0.0;
+  double Data[3] = { 0.0, 0.0, 0.0 };
 
   Vec3() = default;
   Vec3(double x, double y, double z)
-    : X(x)
-    , Y(y)
-    , Z(z)
+    : Data{ x, y, z }
   {
   }
-  double operator[](int a) const { return a == 0 ? X : (a == 1 ? Y : Z); }
-  double& operator[](int a) { return a == 0 ? X : (a == 1 ? Y : Z); }
+  double operator[](int a) const { return this->Data[a]; }
+  double& operator[](int a) { return this->Data[a]; }
 };
 
 inline Vec3 operator+(const Vec3& a, const Vec3& b)
 {
-  return { a.X + b.X, a.Y + b.Y, a.Z + b.Z };
+  return { a[0] + b[0], a[1] + b[1], a[2] + b[2] };
 }
 inline Vec3 operator-(const Vec3& a, const Vec3& b)
 {
-  return { a.X - b.X, a.Y - b.Y, a.Z - b.Z };
+  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
 }
 inline Vec3 operator*(double s, const Vec3& a)
 {
-  return { s * a.X, s * a.Y, s * a.Z };
+  return { s * a[0], s * a[1], s * a[2] };
 }
 inline double Dot(const Vec3& a, const Vec3& b)
 {
-  return a.X * b.X + a.Y * b.Y + a.Z * b.Z;
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 inline Vec3 Cross(const Vec3& a, const Vec3& b)
 {
-  return { a.Y * b.Z - a.Z * b.Y, a.Z * b.X - a.X * b.Z, a.X * b.Y - a.Y * b.X };
+  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
 }
 inline double Norm(const Vec3& a)
 {
@@ -61,7 +59,7 @@ inline double Norm(const Vec3& a)
 }
 inline double MaxAbs(const Vec3& a)
 {
-  return std::max(std::fabs(a.X), std::max(std::fabs(a.Y), std::fabs(a.Z)));
+  return std::max(std::fabs(a[0]), std::max(std::fabs(a[1]), std::fabs(a[2])));
 }
 inline Vec3 Normalized(const Vec3& a)
 {
@@ -76,7 +74,7 @@ struct Mat3
 
   Vec3 operator*(const Vec3& v) const
   {
-    return v.X * Col[0] + v.Y * Col[1] + v.Z * Col[2];
+    return v[0] * Col[0] + v[1] * Col[1] + v[2] * Col[2];
   }
   /// Transpose times vector.
   Vec3 TransposeTimes(const Vec3& v) const
@@ -103,9 +101,9 @@ inline bool Invert(const Mat3& m, Mat3& inverse)
   }
   const double s = 1.0 / det;
   // Rows of the inverse are r0, r1, r2 scaled; store as columns of the result.
-  inverse.Col[0] = { s * r0.X, s * r1.X, s * r2.X };
-  inverse.Col[1] = { s * r0.Y, s * r1.Y, s * r2.Y };
-  inverse.Col[2] = { s * r0.Z, s * r1.Z, s * r2.Z };
+  inverse.Col[0] = { s * r0[0], s * r1[0], s * r2[0] };
+  inverse.Col[1] = { s * r0[1], s * r1[1], s * r2[1] };
+  inverse.Col[2] = { s * r0[2], s * r1[2], s * r2[2] };
   return true;
 }
 
@@ -127,14 +125,14 @@ struct TrilinearScalar
   }
   double Evaluate(const Vec3& r) const
   {
-    const double u = r.X, v = r.Y, w = r.Z;
+    const double u = r[0], v = r[1], w = r[2];
     return C[0] + u * (C[1] + v * (C[4] + w * C[7]) + w * C[5]) + v * (C[2] + w * C[6]) +
       w * C[3];
   }
   /// Derivatives with respect to u, v, w.
   Vec3 ParametricGradient(const Vec3& r) const
   {
-    const double u = r.X, v = r.Y, w = r.Z;
+    const double u = r[0], v = r[1], w = r[2];
     return { C[1] + v * C[4] + w * (C[5] + v * C[7]), C[2] + u * C[4] + w * (C[6] + u * C[7]),
       C[3] + u * C[5] + v * (C[6] + u * C[7]) };
   }
@@ -158,18 +156,18 @@ struct TrilinearGeometry
   }
   Vec3 Evaluate(const Vec3& r) const
   {
-    const double u = r.X, v = r.Y, w = r.Z;
+    const double u = r[0], v = r[1], w = r[2];
     const double uv = u * v, uw = u * w, vw = v * w, uvw = uv * w;
-    return { C[0].X + u * C[1].X + v * C[2].X + w * C[3].X + uv * C[4].X + uw * C[5].X +
-        vw * C[6].X + uvw * C[7].X,
-      C[0].Y + u * C[1].Y + v * C[2].Y + w * C[3].Y + uv * C[4].Y + uw * C[5].Y + vw * C[6].Y +
-        uvw * C[7].Y,
-      C[0].Z + u * C[1].Z + v * C[2].Z + w * C[3].Z + uv * C[4].Z + uw * C[5].Z + vw * C[6].Z +
-        uvw * C[7].Z };
+    return { C[0][0] + u * C[1][0] + v * C[2][0] + w * C[3][0] + uv * C[4][0] + uw * C[5][0] +
+        vw * C[6][0] + uvw * C[7][0],
+      C[0][1] + u * C[1][1] + v * C[2][1] + w * C[3][1] + uv * C[4][1] + uw * C[5][1] + vw * C[6][1] +
+        uvw * C[7][1],
+      C[0][2] + u * C[1][2] + v * C[2][2] + w * C[3][2] + uv * C[4][2] + uw * C[5][2] + vw * C[6][2] +
+        uvw * C[7][2] };
   }
   Mat3 Jacobian(const Vec3& r) const
   {
-    const double u = r.X, v = r.Y, w = r.Z;
+    const double u = r[0], v = r[1], w = r[2];
     Mat3 j;
     j.Col[0] = C[1] + v * C[4] + w * C[5] + (v * w) * C[7];
     j.Col[1] = C[2] + u * C[4] + w * C[6] + (u * w) * C[7];
@@ -187,19 +185,23 @@ struct TrilinearGeometry
  */
 constexpr double InsideTolerance = 1e-6;
 
-/// Parametric step below which the chord iterations of the cell walk have converged.
-constexpr double ChordTolerance = 1e-8;
+/**
+ * Parametric step below which the chord iterations of the cell walk have converged: the
+ * error left is a fraction of it, a few 1e-7 of a cell, which moves a sample's value by as
+ * little as the inside tolerance does.
+ */
+constexpr double ChordTolerance = 1e-6;
 
 inline bool IsInside(const Vec3& r, double tolerance = InsideTolerance)
 {
-  return r.X >= -tolerance && r.X <= 1.0 + tolerance && r.Y >= -tolerance &&
-    r.Y <= 1.0 + tolerance && r.Z >= -tolerance && r.Z <= 1.0 + tolerance;
+  return r[0] >= -tolerance && r[0] <= 1.0 + tolerance && r[1] >= -tolerance &&
+    r[1] <= 1.0 + tolerance && r[2] >= -tolerance && r[2] <= 1.0 + tolerance;
 }
 
 inline Vec3 Clamped(const Vec3& r)
 {
-  return { std::min(1.0, std::max(0.0, r.X)), std::min(1.0, std::max(0.0, r.Y)),
-    std::min(1.0, std::max(0.0, r.Z)) };
+  return { std::min(1.0, std::max(0.0, r[0])), std::min(1.0, std::max(0.0, r[1])),
+    std::min(1.0, std::max(0.0, r[2])) };
 }
 
 /**

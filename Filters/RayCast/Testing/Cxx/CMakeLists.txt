@@ -1,0 +1,11 @@
+# Unit tests of the ray-casting core. None needs a display; none has a baseline image:
+# each compares with an analytic result or with another render of the same scene.
+vtk_add_test_cxx(vtkCurvilinearVolumeRayCastCxxTests tests
+  NO_VALID NO_OUTPUT NO_DATA
+  TestCurvilinearBoundary.cxx
+  TestCurvilinearConsistency.cxx
+  TestCurvilinearConvergence.cxx
+  TestCurvilinearErrors.cxx
+  TestCurvilinearLinearField.cxx
+  TestCurvilinearSlab.cxx)
+vtk_test_cxx_executable(vtkCurvilinearVolumeRayCastCxxTests tests)
