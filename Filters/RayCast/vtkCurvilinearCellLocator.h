@@ -239,6 +239,8 @@ private:
         this->R[a] = std::max(-4.0, std::min(5.0, this->R[a]));
       }
       this->Load(next);
+      // A fresh Jacobian in the new cell: chords with the old cell's would converge slowly.
+      this->HasInverse = Invert(this->Geometry.Jacobian(this->R), this->InverseJacobian);
       ++this->Counters.WalkSteps;
     }
     return this->LocateGlobally(p);
