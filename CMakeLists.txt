@@ -38,6 +38,7 @@ vtk_module_scan(
   REQUEST_MODULES  CurvilinearVolume::RayCast
                    CurvilinearVolume::IO
                    CurvilinearVolume::ExampleData
+                   CurvilinearVolume::Rendering
   PROVIDES_MODULES curvilinear_modules
   ENABLE_TESTS     "${BUILD_TESTING}")
 vtk_module_build(

@@ -273,8 +273,13 @@ vtkFloatArray* vtkCurvilinearRayCaster::GetImage()
 //------------------------------------------------------------------------------
 bool vtkCurvilinearRayCaster::Fail(const std::string& message)
 {
+  // Report a problem once, not on every frame that meets it again.
+  if (message != this->ReportedError)
+  {
+    vtkErrorMacro(<< message);
+    this->ReportedError = message;
+  }
   this->ErrorMessage = message;
-  vtkErrorMacro(<< message);
   return false;
 }
 
@@ -762,6 +767,7 @@ bool vtkCurvilinearRayCaster::Render()
   stats.BoundaryTests = counters.BoundaryTests;
   this->LastStatistics = stats;
   in.FrameKey = key;
+  this->ReportedError.clear();
   return true;
 }
 

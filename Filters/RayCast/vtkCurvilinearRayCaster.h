@@ -182,7 +182,8 @@ public:
 
   /**
    * Renders a frame. Returns false, with an error naming the problem (see
-   * GetErrorMessage()), when the grid, the array or the settings cannot be rendered.
+   * GetErrorMessage()), when the grid, the array or the settings cannot be rendered. The
+   * error is also reported with vtkErrorMacro, once until a frame succeeds again.
    */
   bool Render();
 
@@ -245,6 +246,7 @@ private:
   struct Internals;
   std::unique_ptr<Internals> Internal;
   std::string ErrorMessage;
+  std::string ReportedError; // last error passed to vtkErrorMacro, until a frame succeeds
   Statistics LastStatistics;
 };
 

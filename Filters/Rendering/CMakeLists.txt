@@ -1,0 +1,8 @@
+# CurvilinearVolume::Rendering: the VTK volume mapper. It draws through
+# vtkRayCastImageDisplayHelper (VTK::RenderingVolumeOpenGL2 provides it at run time) and
+# makes no OpenGL calls of its own.
+set(classes
+  vtkCurvilinearVolumeMapper)
+
+vtk_module_add_module(CurvilinearVolume::Rendering
+  CLASSES ${classes})
