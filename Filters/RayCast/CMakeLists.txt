@@ -3,15 +3,19 @@ set(classes
 
 set(sources
   vtkCurvilinearBoundarySurface.cxx
+  vtkCurvilinearFrame.cxx
+  vtkCurvilinearPreparedGrid.cxx
   vtkCurvilinearTileBins.cxx
   vtkCurvilinearTransferFunction.cxx)
 
 set(private_headers
+  vtkCurvilinearBlockTracer.h
   vtkCurvilinearBoundarySurface.h
   vtkCurvilinearBricks.h
   vtkCurvilinearCellLocator.h
   vtkCurvilinearFrame.h
   vtkCurvilinearGridView.h
+  vtkCurvilinearPreparedGrid.h
   vtkCurvilinearRayCamera.h
   vtkCurvilinearRayMarcher.h
   vtkCurvilinearShading.h

@@ -175,6 +175,18 @@ void BoundarySurface::FaceAxes(int face, int& normalAxis, int& axisA, int& axisB
 }
 
 //------------------------------------------------------------------------------
+long long BoundarySurface::FacePoint(int face, int a, int b) const
+{
+  int normalAxis, axisA, axisB, layer;
+  this->FaceAxes(face, normalAxis, axisA, axisB, layer);
+  int point[3];
+  point[normalAxis] = layer ? this->Index.PointDims[normalAxis] - 1 : 0;
+  point[axisA] = a;
+  point[axisB] = b;
+  return this->Index.PointId(point[0], point[1], point[2]);
+}
+
+//------------------------------------------------------------------------------
 void BoundarySurface::Quad(long long q, long long corners[4], long long& cell) const
 {
   int face = 0;

@@ -90,6 +90,19 @@ public:
   long long NumberOfQuads() const { return this->FaceOffsets[6]; }
 
   /**
+   * Faces are numbered i-, i+, j-, j+, k-, k+; each has two in-face axes A and B (the
+   * next two index axes in cyclic order). Quad (a, b) of face f is quad number
+   * FirstQuad(f) + a + b * FaceCells(f, 0); FacePoint gives the grid point at face-local
+   * point (a, b).
+   */
+  long long FirstQuad(int face) const { return this->FaceOffsets[face]; }
+  int FaceCells(int face, int inFaceAxis) const
+  {
+    return this->Index.CellDims[(face / 2 + 1 + inFaceAxis) % 3];
+  }
+  long long FacePoint(int face, int a, int b) const;
+
+  /**
    * Grid point ids of quad q's corners in face-local order (a,b), (a+1,b), (a+1,b+1),
    * (a,b+1), and the id of the cell behind the quad.
    */

@@ -1,33 +1,30 @@
-// The rendering core: input checks, caching between frames, and frame setup.
-// No OpenGL here: this file must build and run without a display.
+// The rendering core's public face: inputs, caching between frames, camera and lights,
+// and the frame's orchestration. No OpenGL here: this must build and run without a display.
 #include "vtkCurvilinearRayCaster.h"
 
 #include "vtkCurvilinearFrame.h"
+#include "vtkCurvilinearPreparedGrid.h"
 
 #include "vtkCamera.h"
-#include "vtkCellData.h"
-#include "vtkDataObject.h"
-#include "vtkDataSetAttributes.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
 #include "vtkStructuredGrid.h"
 #include "vtkTimerLog.h"
-#include "vtkUnsignedCharArray.h"
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <sstream>
-#include <type_traits>
 #include <vector>
 
 using namespace vtkCurvilinear;
@@ -37,156 +34,155 @@ namespace
 /// Largest image side accepted; beyond it the image alone would not fit in memory.
 constexpr int MaximumImageSide = 16384;
 
-/// Ray-caster state that survives between frames, with the keys that invalidate it.
-struct PreparedGrid
+/// The structured grids of the input, in a fixed order; an error message if it has others.
+std::string CollectGrids(vtkDataObject* input, std::vector<vtkStructuredGrid*>& grids)
 {
-  // Key
-  vtkStructuredGrid* Grid = nullptr;
-  vtkMTimeType GridTime = 0;
-  std::string ArrayName;
-  int AssociationKey = -1;
-  int ComponentKey = 0;
-  // Contents
-  GridIndexSpace Index;
-  Vec3 Origin;
-  const void* Points = nullptr;
-  bool DoublePoints = false;
-  std::vector<double> PointCopy; // only for point types other than float/double
-  const void* Scalars = nullptr;
-  bool DoubleScalars = false;
-  int ScalarStride = 1;
-  int ScalarComponent = 0;
-  Association ScalarAssociation = Association::Points;
-  std::vector<double> ScalarCopy; // only for scalar types other than float/double
-  std::vector<std::uint64_t> HiddenCells;
-  BoundarySurface Boundary;
-  Bricks BrickSet;
-  double AutomaticStep = 1.0;
-  double SmallestEdge = 1.0; // 5th percentile of cells' shortest edges
-  double Diagonal = 1.0;
-  double ValueRange[2] = { 0.0, 0.0 };
-  unsigned long long Generation = 0;
-};
-
-/// Calls f with the typed GridView of the prepared grid.
-template <typename Function>
-void WithGridView(const PreparedGrid& prepared, Function&& f)
-{
-  auto withScalars = [&](auto pointTag) {
-    using PointT = decltype(pointTag);
-    auto make = [&](auto scalarTag) {
-      using ScalarT = decltype(scalarTag);
-      GridView<PointT, ScalarT> view;
-      static_cast<GridIndexSpace&>(view) = prepared.Index;
-      view.Points = static_cast<const PointT*>(prepared.Points);
-      view.Scalars = static_cast<const ScalarT*>(prepared.Scalars);
-      view.ScalarStride = prepared.ScalarStride;
-      view.ScalarComponent = prepared.ScalarComponent;
-      view.ScalarAssociation = prepared.ScalarAssociation;
-      view.Origin = prepared.Origin;
-      view.HiddenCells = prepared.HiddenCells.empty() ? nullptr : &prepared.HiddenCells;
-      f(view);
-    };
-    if (prepared.DoubleScalars)
-    {
-      make(double());
-    }
-    else
-    {
-      make(float());
-    }
-  };
-  if (prepared.DoublePoints)
+  grids.clear();
+  if (auto* grid = vtkStructuredGrid::SafeDownCast(input))
   {
-    withScalars(double());
+    grids.push_back(grid);
+    return std::string();
   }
-  else
+  auto* composite = vtkCompositeDataSet::SafeDownCast(input);
+  if (!composite)
   {
-    withScalars(float());
+    return std::string("the input is a ") + input->GetClassName() +
+      "; expected a vtkStructuredGrid or a composite dataset of them";
   }
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(composite->NewIterator());
+  it->SkipEmptyNodesOn();
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    auto* grid = vtkStructuredGrid::SafeDownCast(it->GetCurrentDataObject());
+    if (!grid)
+    {
+      return "block " + std::to_string(it->GetCurrentFlatIndex()) + " is a " +
+        it->GetCurrentDataObject()->GetClassName() + "; only structured grids can be rendered";
+    }
+    if (grid->GetNumberOfPoints() > 0)
+    {
+      grids.push_back(grid);
+    }
+  }
+  return std::string();
 }
 
-std::string ArrayList(vtkDataSetAttributes* attributes)
+/// The camera in a block's local coordinates; false if it does not define a view.
+bool MakeCamera(vtkCamera* camera, const Vec3& origin, int width, int height, double aspect,
+  RayCamera& out)
 {
-  std::string names;
-  for (int a = 0; a < attributes->GetNumberOfArrays(); ++a)
+  auto local = [&origin](const double* x) { return Vec3(x[0], x[1], x[2]) - origin; };
+  const double* up = camera->GetViewUp();
+  out.SetFrame(local(camera->GetPosition()), local(camera->GetFocalPoint()), Vec3(up[0], up[1], up[2]));
+  out.Parallel = camera->GetParallelProjection() != 0;
+  out.ParallelScale = camera->GetParallelScale();
+  out.Width = width;
+  out.Height = height;
+  out.Aspect = aspect;
+  const double angle = camera->GetViewAngle() * vtkMath::Pi() / 360.0;
+  out.TanHalfAngle = std::tan(angle);
+  if (camera->GetUseHorizontalViewAngle())
   {
-    const char* name = attributes->GetArrayName(a);
-    names += (a ? ", '" : "'") + std::string(name ? name : "(unnamed)") + "'";
+    out.TanHalfAngle /= aspect;
   }
-  return names.empty() ? "none" : names;
+  out.WindowCenter[0] = camera->GetWindowCenter()[0];
+  out.WindowCenter[1] = camera->GetWindowCenter()[1];
+  return Norm(out.Up) > 0.5 && Norm(out.Direction) > 0.5 &&
+    (out.Parallel ? out.ParallelScale > 0.0 : (angle > 0.0 && angle < 0.5 * vtkMath::Pi()));
 }
 
-/// Geometry statistics used for the automatic step: cell size, shortest edge.
-template <typename GridT>
-void MeasureCells(const GridT& grid, PreparedGrid& prepared)
+/// The property's Phong coefficients and the lights in a block's local coordinates (a
+/// headlight if none is on).
+Shading MakeShading(vtkVolumeProperty* property, vtkLightCollection* lights, vtkCamera* camera,
+  const RayCamera& local, const Vec3& origin, bool enabled)
 {
-  std::vector<double> sizes, edges;
-  const long long cells = grid.NumberOfCells();
-  const long long stride = std::max(1LL, cells / 20000);
-  for (long long id = 0; id < cells; id += stride)
+  Shading shading;
+  shading.Enabled = enabled;
+  shading.Ambient = property->GetAmbient(0);
+  shading.Diffuse = property->GetDiffuse(0);
+  shading.Specular = property->GetSpecular(0);
+  shading.SpecularPower = property->GetSpecularPower(0);
+  shading.ToViewer = -1.0 * local.Direction;
+  auto toLocal = [&origin](const double* x) { return Vec3(x[0], x[1], x[2]) - origin; };
+  if (lights)
   {
-    int ijk[3];
-    grid.CellIndex(id, ijk);
-    TrilinearGeometry cell;
-    grid.LoadGeometry(ijk[0], ijk[1], ijk[2], cell);
-    const double volume = std::fabs(cell.Jacobian(Vec3(0.5, 0.5, 0.5)).Determinant());
-    if (volume > 0.0)
+    lights->InitTraversal();
+    while (vtkLight* light = lights->GetNextItem())
     {
-      sizes.push_back(std::cbrt(volume));
-    }
-    double shortest = HUGE_VAL;
-    for (int a = 0; a < 3; ++a)
-    {
-      const double edge = Norm(cell.Jacobian(Vec3(0.5, 0.5, 0.5)).Col[a]);
-      if (edge > 0.0)
+      if (!light->GetSwitch())
       {
-        shortest = std::min(shortest, edge);
+        continue;
       }
-    }
-    if (shortest < HUGE_VAL)
-    {
-      edges.push_back(shortest);
+      ShadingLight l;
+      const double intensity = light->GetIntensity();
+      const double* diffuse = light->GetDiffuseColor();
+      const double* specular = light->GetSpecularColor();
+      l.Diffuse = intensity * Vec3(diffuse[0], diffuse[1], diffuse[2]);
+      l.Specular = intensity * Vec3(specular[0], specular[1], specular[2]);
+      // A headlight follows the camera whether or not a renderer has updated it.
+      const bool head = light->LightTypeIsHeadlight();
+      const Vec3 position = head ? local.Position : toLocal(light->GetTransformedPosition());
+      const Vec3 focal = head ? toLocal(camera->GetFocalPoint()) : toLocal(light->GetTransformedFocalPoint());
+      l.Positional = light->GetPositional() != 0;
+      l.Position = position;
+      l.ToLight = Normalized(position - focal);
+      shading.Lights.push_back(l);
     }
   }
-  auto quantile = [](std::vector<double>& values, double q) {
-    if (values.empty())
+  if (shading.Lights.empty())
+  {
+    ShadingLight headlight;
+    headlight.ToLight = shading.ToViewer;
+    headlight.Diffuse = headlight.Specular = Vec3(1.0, 1.0, 1.0);
+    shading.Lights.push_back(headlight);
+  }
+  return shading;
+}
+
+void CopyFragments(const FragmentImage& fragments, vtkIdTypeArray* offsets, vtkDoubleArray* values)
+{
+  offsets->SetNumberOfValues(static_cast<vtkIdType>(fragments.Offsets.size()));
+  for (std::size_t p = 0; p < fragments.Offsets.size(); ++p)
+  {
+    offsets->SetValue(static_cast<vtkIdType>(p), fragments.Offsets[p]);
+  }
+  values->SetNumberOfComponents(6);
+  values->SetNumberOfTuples(static_cast<vtkIdType>(fragments.Fragments.size()));
+  double* out = values->GetPointer(0);
+  for (const Fragment& f : fragments.Fragments)
+  {
+    *out++ = f.T0;
+    *out++ = f.T1;
+    for (double v : f.Value)
     {
-      return 0.0;
+      *out++ = v;
     }
-    const auto nth = values.begin() + static_cast<long long>(q * (values.size() - 1));
-    std::nth_element(values.begin(), nth, values.end());
-    return *nth;
-  };
-  const double medianSize = quantile(sizes, 0.5);
-  const double smallEdge = quantile(edges, 0.05);
-  prepared.AutomaticStep = medianSize > 0.0 ? 0.5 * medianSize : 0.01 * prepared.Diagonal;
-  prepared.SmallestEdge = smallEdge > 0.0 ? smallEdge : prepared.AutomaticStep;
+  }
 }
 } // namespace
 
 //------------------------------------------------------------------------------
 struct vtkCurvilinearRayCaster::Internals
 {
-  vtkSmartPointer<vtkStructuredGrid> Input;
+  vtkSmartPointer<vtkDataObject> Input;
   vtkSmartPointer<vtkVolumeProperty> Property;
   vtkSmartPointer<vtkCamera> Camera;
   vtkSmartPointer<vtkLightCollection> Lights;
   vtkSmartPointer<vtkFloatArray> RayEnd;
   vtkNew<vtkFloatArray> Image;
+  vtkNew<vtkIdTypeArray> FragmentOffsets;
+  vtkNew<vtkDoubleArray> Fragments;
 
-  PreparedGrid Grid;
+  std::vector<std::unique_ptr<PreparedGrid>> Blocks;
   unsigned long long Generations = 0;
+  double EffectiveStep = 0.0;
 
   TransferFunction Transfer;
   vtkVolumeProperty* TransferProperty = nullptr;
   vtkMTimeType TransferTime = 0;
 
-  std::vector<long long> VisibleBricks;
-  unsigned long long VisibilityGridGeneration = 0;
-  vtkMTimeType VisibilityTransferTime = 0;
-
-  /// Everything the last image depends on; equal keys mean the image can be reused.
+  /// Everything the last frame depends on; equal keys mean the frame can be reused.
   std::vector<unsigned long long> FrameKey;
 };
 
@@ -205,15 +201,15 @@ vtkCurvilinearRayCaster::vtkCurvilinearRayCaster()
 vtkCurvilinearRayCaster::~vtkCurvilinearRayCaster() = default;
 
 //------------------------------------------------------------------------------
-void vtkCurvilinearRayCaster::SetInputData(vtkStructuredGrid* grid)
+void vtkCurvilinearRayCaster::SetInputData(vtkDataObject* input)
 {
-  if (this->Internal->Input != grid)
+  if (this->Internal->Input != input)
   {
-    this->Internal->Input = grid;
+    this->Internal->Input = input;
     this->Modified();
   }
 }
-vtkStructuredGrid* vtkCurvilinearRayCaster::GetInput()
+vtkDataObject* vtkCurvilinearRayCaster::GetInput()
 {
   return this->Internal->Input;
 }
@@ -269,6 +265,14 @@ vtkFloatArray* vtkCurvilinearRayCaster::GetImage()
 {
   return this->Internal->Image;
 }
+vtkIdTypeArray* vtkCurvilinearRayCaster::GetFragmentOffsets()
+{
+  return this->Internal->FragmentOffsets;
+}
+vtkDoubleArray* vtkCurvilinearRayCaster::GetFragments()
+{
+  return this->Internal->Fragments;
+}
 
 //------------------------------------------------------------------------------
 bool vtkCurvilinearRayCaster::Fail(const std::string& message)
@@ -286,13 +290,7 @@ bool vtkCurvilinearRayCaster::Fail(const std::string& message)
 //------------------------------------------------------------------------------
 double vtkCurvilinearRayCaster::GetEffectiveSampleDistance() const
 {
-  double step = this->SampleDistance > 0.0 ? this->SampleDistance : this->Internal->Grid.AutomaticStep;
-  if (this->LocatorStrategy == NEAREST_POINT_FIXED_STEP)
-  {
-    // Range 1 finds the nearest point only if it moves by at most one index per step.
-    step = std::min(step, 0.5 * this->Internal->Grid.SmallestEdge);
-  }
-  return step;
+  return this->Internal->EffectiveStep;
 }
 
 //------------------------------------------------------------------------------
@@ -313,142 +311,6 @@ std::string vtkCurvilinearRayCaster::UseThreadedBackend()
 }
 
 //------------------------------------------------------------------------------
-namespace
-{
-/// Fills prepared's array fields; returns an error message or an empty string.
-std::string SelectScalars(vtkStructuredGrid* grid, const std::string& name, int association,
-  int component, PreparedGrid& prepared)
-{
-  const bool cells = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
-  if (!cells && association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
-  {
-    return "array association must be points or cells (got " + std::to_string(association) + ")";
-  }
-  vtkDataSetAttributes* attributes =
-    cells ? static_cast<vtkDataSetAttributes*>(grid->GetCellData()) : grid->GetPointData();
-  const char* where = cells ? "cell" : "point";
-  vtkDataArray* array = name.empty() ? attributes->GetScalars() : attributes->GetArray(name.c_str());
-  if (!array)
-  {
-    vtkDataSetAttributes* other =
-      cells ? static_cast<vtkDataSetAttributes*>(grid->GetPointData()) : grid->GetCellData();
-    std::ostringstream message;
-    if (name.empty())
-    {
-      message << "the grid has no active " << where << " scalars";
-    }
-    else
-    {
-      message << "the grid has no " << where << " array named '" << name << "'";
-      if (other->GetArray(name.c_str()))
-      {
-        message << " (there is a " << (cells ? "point" : "cell")
-                << " array of that name: check the association)";
-      }
-    }
-    message << "; " << where << " arrays: " << ArrayList(attributes);
-    return message.str();
-  }
-  const char* label = array->GetName() ? array->GetName() : "(active scalars)";
-  const long long expected = cells ? prepared.Index.NumberOfCells() : prepared.Index.NumberOfPoints();
-  if (array->GetNumberOfTuples() != expected)
-  {
-    return std::string("array '") + label + "' has " + std::to_string(array->GetNumberOfTuples()) +
-      " tuples but the grid has " + std::to_string(expected) + " " + where + "s";
-  }
-  const int components = array->GetNumberOfComponents();
-  if (component >= components)
-  {
-    return std::string("array '") + label + "' has " + std::to_string(components) +
-      " component(s); component " + std::to_string(component) + " does not exist";
-  }
-  prepared.ScalarAssociation = cells ? Association::Cells : Association::Points;
-  prepared.ScalarCopy.clear();
-  if (auto* f = vtkFloatArray::FastDownCast(array))
-  {
-    prepared.Scalars = f->GetPointer(0);
-    prepared.DoubleScalars = false;
-  }
-  else if (auto* d = vtkDoubleArray::FastDownCast(array))
-  {
-    prepared.Scalars = d->GetPointer(0);
-    prepared.DoubleScalars = true;
-  }
-  else
-  {
-    // Integer and other value types: one converted copy of the selected values.
-    prepared.ScalarCopy.resize(static_cast<std::size_t>(expected));
-    for (long long n = 0; n < expected; ++n)
-    {
-      prepared.ScalarCopy[n] = component >= 0 ? array->GetComponent(n, component) : array->GetTuple1(n);
-      if (component < 0)
-      {
-        double sum = 0.0;
-        for (int c = 0; c < components; ++c)
-        {
-          const double v = array->GetComponent(n, c);
-          sum += v * v;
-        }
-        prepared.ScalarCopy[n] = std::sqrt(sum);
-      }
-    }
-    prepared.Scalars = prepared.ScalarCopy.data();
-    prepared.DoubleScalars = true;
-    prepared.ScalarStride = 1;
-    prepared.ScalarComponent = 0;
-    return std::string();
-  }
-  prepared.ScalarStride = components;
-  prepared.ScalarComponent = components == 1 ? 0 : component;
-  return std::string();
-}
-
-/// Marks cells blanked by vtkGhostType (HIDDENCELL, HIDDENPOINT on a corner, or
-/// DUPLICATECELL: owned and rendered by another piece).
-void FindHiddenCells(vtkStructuredGrid* grid, PreparedGrid& prepared)
-{
-  prepared.HiddenCells.clear();
-  vtkUnsignedCharArray* cellGhosts = grid->GetCellGhostArray();
-  vtkUnsignedCharArray* pointGhosts = grid->GetPointGhostArray();
-  const unsigned char cellMask =
-    vtkDataSetAttributes::HIDDENCELL | vtkDataSetAttributes::DUPLICATECELL;
-  const unsigned char pointMask = vtkDataSetAttributes::HIDDENPOINT;
-  if (!cellGhosts && !pointGhosts)
-  {
-    return;
-  }
-  const GridIndexSpace& index = prepared.Index;
-  const long long cells = index.NumberOfCells();
-  std::vector<std::uint64_t> bits(static_cast<std::size_t>((cells + 63) / 64), 0);
-  bool any = false;
-  for (long long id = 0; id < cells; ++id)
-  {
-    bool hidden = cellGhosts && (cellGhosts->GetValue(id) & cellMask);
-    if (!hidden && pointGhosts)
-    {
-      int ijk[3];
-      index.CellIndex(id, ijk);
-      for (int c = 0; c < 8 && !hidden; ++c)
-      {
-        const long long point = index.PointId(ijk[0] + (c & 1), ijk[1] + ((c >> 1) & 1),
-          ijk[2] + ((c >> 2) & 1));
-        hidden = pointGhosts->GetValue(point) & pointMask;
-      }
-    }
-    if (hidden)
-    {
-      bits[static_cast<std::size_t>(id >> 6)] |= std::uint64_t(1) << (id & 63);
-      any = true;
-    }
-  }
-  if (any)
-  {
-    prepared.HiddenCells.swap(bits);
-  }
-}
-} // namespace
-
-//------------------------------------------------------------------------------
 bool vtkCurvilinearRayCaster::Render()
 {
   this->ErrorMessage.clear();
@@ -457,8 +319,7 @@ bool vtkCurvilinearRayCaster::Render()
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
 
-  vtkStructuredGrid* grid = in.Input;
-  if (!grid)
+  if (!in.Input)
   {
     return this->Fail("no input grid");
   }
@@ -476,109 +337,44 @@ bool vtkCurvilinearRayCaster::Render()
     return this->Fail("image size " + std::to_string(width) + " x " + std::to_string(height) +
       " is out of range (1 to " + std::to_string(MaximumImageSide) + " pixels per side)");
   }
-  if (in.RayEnd &&
-    in.RayEnd->GetNumberOfValues() != static_cast<vtkIdType>(width) * height)
+  const long long pixels = static_cast<long long>(width) * height;
+  if (in.RayEnd && in.RayEnd->GetNumberOfValues() != pixels)
   {
     return this->Fail("ray end distances have " + std::to_string(in.RayEnd->GetNumberOfValues()) +
-      " values for an image of " + std::to_string(static_cast<long long>(width) * height) + " pixels");
+      " values for an image of " + std::to_string(pixels) + " pixels");
+  }
+  std::vector<vtkStructuredGrid*> grids;
+  const std::string inputError = CollectGrids(in.Input, grids);
+  if (!inputError.empty())
+  {
+    return this->Fail(inputError);
   }
 
-  // Grid and array: rebuilt only when they changed.
-  PreparedGrid& prepared = in.Grid;
-  const bool gridChanged = prepared.Grid != grid || prepared.GridTime != grid->GetMTime() ||
-    prepared.ArrayName != this->ArrayName || prepared.AssociationKey != this->ArrayAssociation ||
-    prepared.ComponentKey != this->ArrayComponent || prepared.Generation == 0;
-  if (gridChanged)
+  // Grids and arrays: prepared again only when they changed.
+  const ArraySelection selection{ this->ArrayName, this->ArrayAssociation, this->ArrayComponent };
+  std::vector<std::unique_ptr<PreparedGrid>> blocks(grids.size());
+  for (std::size_t b = 0; b < grids.size(); ++b)
   {
-    prepared.Grid = nullptr; // invalid until complete
-    int dims[3];
-    grid->GetDimensions(dims);
-    if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+    for (auto& old : in.Blocks)
     {
-      return this->Fail("the grid has " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
-        " x " + std::to_string(dims[2]) +
-        " points; volume rendering needs at least 2 points along each index axis");
-    }
-    prepared.Index.SetPointDimensions(dims);
-    vtkPoints* points = grid->GetPoints();
-    if (!points || points->GetNumberOfPoints() != prepared.Index.NumberOfPoints())
-    {
-      return this->Fail("the grid's dimensions say " +
-        std::to_string(prepared.Index.NumberOfPoints()) + " points but it has " +
-        std::to_string(points ? points->GetNumberOfPoints() : 0));
-    }
-    vtkDataArray* coordinates = points->GetData();
-    prepared.PointCopy.clear();
-    if (auto* f = vtkFloatArray::FastDownCast(coordinates))
-    {
-      prepared.Points = f->GetPointer(0);
-      prepared.DoublePoints = false;
-    }
-    else if (auto* d = vtkDoubleArray::FastDownCast(coordinates))
-    {
-      prepared.Points = d->GetPointer(0);
-      prepared.DoublePoints = true;
-    }
-    else
-    {
-      prepared.PointCopy.resize(static_cast<std::size_t>(3 * prepared.Index.NumberOfPoints()));
-      for (long long n = 0; n < prepared.Index.NumberOfPoints(); ++n)
+      if (old && old->Matches(grids[b], selection))
       {
-        coordinates->GetTuple(n, &prepared.PointCopy[3 * n]);
-      }
-      prepared.Points = prepared.PointCopy.data();
-      prepared.DoublePoints = true;
-    }
-    // Non-finite coordinates would poison every structure below: refuse them by name.
-    double lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, hi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
-    for (long long n = 0; n < prepared.Index.NumberOfPoints(); ++n)
-    {
-      double x[3];
-      coordinates->GetTuple(n, x);
-      for (int a = 0; a < 3; ++a)
-      {
-        if (!std::isfinite(x[a]))
-        {
-          const long long i = n % dims[0], j = (n / dims[0]) % dims[1], k = n / (static_cast<long long>(dims[0]) * dims[1]);
-          return this->Fail("grid point " + std::to_string(n) + " (i=" + std::to_string(i) +
-            ", j=" + std::to_string(j) + ", k=" + std::to_string(k) +
-            ") has a non-finite coordinate");
-        }
-        lo[a] = std::min(lo[a], x[a]);
-        hi[a] = std::max(hi[a], x[a]);
+        blocks[b] = std::move(old);
+        break;
       }
     }
-    prepared.Origin = Vec3(0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2]));
-    prepared.Diagonal = std::max(1e-300,
-      std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-        (hi[2] - lo[2]) * (hi[2] - lo[2])));
-    const std::string scalarError =
-      SelectScalars(grid, this->ArrayName, this->ArrayAssociation, this->ArrayComponent, prepared);
-    if (!scalarError.empty())
+    if (!blocks[b])
     {
-      return this->Fail(scalarError);
+      blocks[b].reset(new PreparedGrid);
+      const std::string error = blocks[b]->Prepare(grids[b], selection, ++in.Generations);
+      if (!error.empty())
+      {
+        in.Blocks.clear();
+        return this->Fail(grids.size() > 1 ? "block " + std::to_string(b) + ": " + error : error);
+      }
     }
-    FindHiddenCells(grid, prepared);
-    WithGridView(prepared, [&prepared](const auto& view) {
-      prepared.Boundary.Build(view);
-      prepared.BrickSet.BuildGeometry(view);
-      prepared.BrickSet.BuildRanges(view);
-      MeasureCells(view, prepared);
-    });
-    prepared.ValueRange[0] = HUGE_VAL;
-    prepared.ValueRange[1] = -HUGE_VAL;
-    for (long long b = 0; b < prepared.BrickSet.NumberOfBricks(); ++b)
-    {
-      prepared.ValueRange[0] = std::min<double>(prepared.ValueRange[0], prepared.BrickSet.RangeMin(b));
-      prepared.ValueRange[1] = std::max<double>(prepared.ValueRange[1], prepared.BrickSet.RangeMax(b));
-    }
-    prepared.Grid = grid;
-    prepared.GridTime = grid->GetMTime();
-    prepared.ArrayName = this->ArrayName;
-    prepared.AssociationKey = this->ArrayAssociation;
-    prepared.ComponentKey = this->ArrayComponent;
-    prepared.Generation = ++in.Generations;
   }
+  in.Blocks = std::move(blocks);
 
   // Transfer functions: copied only when the property changed.
   vtkVolumeProperty* property = in.Property;
@@ -602,34 +398,25 @@ bool vtkCurvilinearRayCaster::Render()
     return this->Fail("the scalar opacity unit distance must be positive (got " +
       std::to_string(unitDistance) + ")");
   }
-
-  // Bricks that the opacity function can make visible.
-  const bool skipping = this->EmptySpaceSkipping && this->BlendMode == COMPOSITE_BLEND;
-  if (in.VisibilityGridGeneration != prepared.Generation || in.VisibilityTransferTime != in.TransferTime)
+  double valueRange[2] = { HUGE_VAL, -HUGE_VAL };
+  for (const auto& block : in.Blocks)
   {
-    in.VisibleBricks.clear();
-    for (long long b = 0; b < prepared.BrickSet.NumberOfBricks(); ++b)
-    {
-      const float lo = prepared.BrickSet.RangeMin(b), hi = prepared.BrickSet.RangeMax(b);
-      if (lo <= hi && in.Transfer.Opacity.Maximum(lo, hi) > 0.0)
-      {
-        in.VisibleBricks.push_back(b);
-      }
-    }
-    in.VisibilityGridGeneration = prepared.Generation;
-    in.VisibilityTransferTime = in.TransferTime;
+    block->UpdateVisibility(in.Transfer, in.TransferTime);
+    valueRange[0] = std::min(valueRange[0], block->ValueRange()[0]);
+    valueRange[1] = std::max(valueRange[1], block->ValueRange()[1]);
+    stats.AccelerationBytes += static_cast<long long>(block->MemorySize());
   }
+  stats.Blocks = static_cast<int>(in.Blocks.size());
   timer->StopTimer();
   stats.PrepareSeconds = timer->GetElapsedTime();
-  stats.AccelerationBytes = static_cast<long long>(prepared.Boundary.MemorySize() +
-    prepared.BrickSet.MemorySize() + prepared.HiddenCells.size() * sizeof(std::uint64_t) +
-    in.VisibleBricks.size() * sizeof(long long) + prepared.PointCopy.size() * sizeof(double) +
-    prepared.ScalarCopy.size() * sizeof(double));
 
-  // An unchanged frame returns the previous image.
-  std::vector<unsigned long long> key = { prepared.Generation, in.TransferTime,
-    in.Camera->GetMTime(), this->GetMTime(), static_cast<unsigned long long>(width),
-    static_cast<unsigned long long>(height), in.RayEnd ? in.RayEnd->GetMTime() : 0 };
+  // An unchanged frame keeps the previous image (or fragments).
+  std::vector<unsigned long long> key = { in.TransferTime, in.Camera->GetMTime(), this->GetMTime(),
+    in.RayEnd ? in.RayEnd->GetMTime() : 0 };
+  for (const auto& block : in.Blocks)
+  {
+    key.push_back(block->Generation());
+  }
   if (in.Lights)
   {
     key.push_back(in.Lights->GetMTime());
@@ -642,124 +429,75 @@ bool vtkCurvilinearRayCaster::Render()
   if (key == in.FrameKey)
   {
     stats.Cached = true;
-    stats.AccelerationBytes = this->LastStatistics.AccelerationBytes;
     this->LastStatistics = stats;
     return true;
   }
   in.FrameKey.clear();
 
-  // Camera, relative to the grid's local origin.
+  // Each block sees the camera and the lights in its own local coordinates.
   vtkCamera* camera = in.Camera;
-  FrameInputs frame;
-  const Vec3 origin = prepared.Origin;
-  auto local = [&origin](const double* x) { return Vec3(x[0], x[1], x[2]) - origin; };
-  frame.Camera.SetFrame(local(camera->GetPosition()), local(camera->GetFocalPoint()),
-    Vec3(camera->GetViewUp()[0], camera->GetViewUp()[1], camera->GetViewUp()[2]));
-  if (!(Norm(frame.Camera.Up) > 0.5) || !(Norm(frame.Camera.Direction) > 0.5))
+  const double aspect = this->ViewportAspect > 0.0 ? this->ViewportAspect : static_cast<double>(width) / height;
+  FrameSettings settings;
+  if (!MakeCamera(camera, Vec3(), width, height, aspect, settings.Camera))
   {
-    return this->Fail("the camera's position, focal point and view up do not define a view "
-                      "(coincident points or view up parallel to the view direction)");
+    return this->Fail("the camera does not define a view (position and focal point coincide, "
+                      "view up parallel to the view direction, or a view angle or parallel "
+                      "scale out of range)");
   }
-  frame.Camera.Parallel = camera->GetParallelProjection() != 0;
-  frame.Camera.ParallelScale = camera->GetParallelScale();
-  frame.Camera.Width = width;
-  frame.Camera.Height = height;
-  frame.Camera.Aspect = this->ViewportAspect > 0.0 ? this->ViewportAspect
-                                                    : static_cast<double>(width) / height;
-  const double angle = camera->GetViewAngle() * vtkMath::Pi() / 360.0;
-  frame.Camera.TanHalfAngle = std::tan(angle);
-  if (camera->GetUseHorizontalViewAngle())
+  settings.NearPlaneDistance = this->NearPlaneDistance;
+  settings.RayEnd = in.RayEnd ? in.RayEnd->GetPointer(0) : nullptr;
+  settings.Transfer = &in.Transfer;
+  settings.Blend = static_cast<vtkCurvilinear::BlendMode>(this->BlendMode);
+  const bool composite = this->BlendMode == COMPOSITE_BLEND;
+  const double valueScale = std::max(valueRange[1] - valueRange[0],
+    1e-12 * std::max(std::fabs(valueRange[0]), std::fabs(valueRange[1])));
+  std::vector<std::unique_ptr<BlockTracer>> tracers;
+  std::vector<const BlockTracer*> active;
+  in.EffectiveStep = HUGE_VAL;
+  for (const auto& block : in.Blocks)
   {
-    frame.Camera.TanHalfAngle /= frame.Camera.Aspect;
-  }
-  frame.Camera.WindowCenter[0] = camera->GetWindowCenter()[0];
-  frame.Camera.WindowCenter[1] = camera->GetWindowCenter()[1];
-  if (frame.Camera.Parallel ? !(frame.Camera.ParallelScale > 0.0)
-                            : !(angle > 0.0 && angle < 0.5 * vtkMath::Pi()))
-  {
-    return this->Fail(frame.Camera.Parallel ? "parallel scale must be positive"
-                                            : "view angle must be between 0 and 180 degrees");
-  }
-  frame.NearPlaneDistance = this->NearPlaneDistance;
-  frame.RayEnd = in.RayEnd ? in.RayEnd->GetPointer(0) : nullptr;
-  frame.DepthTolerance = 1e-9 * prepared.Diagonal;
-
-  // Shading: property coefficients and the lights (a headlight if there are none).
-  Shading shading;
-  shading.Enabled = property->GetShade(0) && this->BlendMode == COMPOSITE_BLEND;
-  shading.Ambient = property->GetAmbient(0);
-  shading.Diffuse = property->GetDiffuse(0);
-  shading.Specular = property->GetSpecular(0);
-  shading.SpecularPower = property->GetSpecularPower(0);
-  shading.ToViewer = -1.0 * frame.Camera.Direction;
-  if (in.Lights)
-  {
-    in.Lights->InitTraversal();
-    while (vtkLight* light = in.Lights->GetNextItem())
+    BlockFrame frame;
+    MakeCamera(camera, block->Origin(), width, height, aspect, frame.Camera);
+    frame.Lighting = MakeShading(property, in.Lights, camera, frame.Camera, block->Origin(),
+      property->GetShade(0) && composite);
+    double step = this->SampleDistance > 0.0 ? this->SampleDistance : block->AutomaticStep();
+    if (this->LocatorStrategy == NEAREST_POINT_FIXED_STEP)
     {
-      if (!light->GetSwitch())
-      {
-        continue;
-      }
-      ShadingLight l;
-      const double intensity = light->GetIntensity();
-      const double* diffuse = light->GetDiffuseColor();
-      const double* specular = light->GetSpecularColor();
-      l.Diffuse = intensity * Vec3(diffuse[0], diffuse[1], diffuse[2]);
-      l.Specular = intensity * Vec3(specular[0], specular[1], specular[2]);
-      Vec3 position, focal;
-      if (light->LightTypeIsHeadlight())
-      {
-        position = frame.Camera.Position;
-        focal = local(camera->GetFocalPoint());
-      }
-      else
-      {
-        position = local(light->GetTransformedPosition());
-        focal = local(light->GetTransformedFocalPoint());
-      }
-      l.Positional = light->GetPositional() != 0;
-      l.Position = position;
-      l.ToLight = Normalized(position - focal);
-      shading.Lights.push_back(l);
+      // Range 1 finds the nearest point only if it moves by at most one index per step.
+      step = std::min(step, 0.5 * block->SmallestEdge());
     }
-  }
-  if (shading.Lights.empty())
-  {
-    ShadingLight headlight;
-    headlight.ToLight = shading.ToViewer;
-    headlight.Diffuse = headlight.Specular = Vec3(1.0, 1.0, 1.0);
-    shading.Lights.push_back(headlight);
+    in.EffectiveStep = std::min(in.EffectiveStep, step);
+    frame.Settings.Step = step;
+    frame.Settings.UnitDistance = unitDistance;
+    frame.Settings.TerminationThreshold = this->EarlyTerminationThreshold;
+    frame.Settings.Blend = settings.Blend;
+    frame.Settings.GradientScale = 1e-9 * std::max(valueScale, 1e-300) / block->Diagonal();
+    frame.Strategy = static_cast<vtkCurvilinear::LocatorStrategy>(this->LocatorStrategy);
+    tracers.push_back(block->NewTracer(frame, this->EmptySpaceSkipping && composite));
+    active.push_back(tracers.back().get());
   }
 
-  frame.Boundary = &prepared.Boundary;
-  frame.BrickSet = &prepared.BrickSet;
-  frame.VisibleBricks = skipping ? &in.VisibleBricks : nullptr;
-  frame.Transfer = &in.Transfer;
-  frame.Strategy = static_cast<vtkCurvilinear::LocatorStrategy>(this->LocatorStrategy);
-  frame.Settings.Step = this->GetEffectiveSampleDistance();
-  frame.Settings.UnitDistance = unitDistance;
-  frame.Settings.TerminationThreshold = this->EarlyTerminationThreshold;
-  frame.Settings.Blend = static_cast<vtkCurvilinear::BlendMode>(this->BlendMode);
-  const double valueScale = std::max(prepared.ValueRange[1] - prepared.ValueRange[0],
-    1e-12 * std::max(std::fabs(prepared.ValueRange[0]), std::fabs(prepared.ValueRange[1])));
-  frame.Settings.GradientScale = 1e-9 * std::max(valueScale, 1e-300) / prepared.Diagonal;
-  frame.Settings.Shader = shading.Enabled ? &shading : nullptr;
-
-  in.Image->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
   timer->StartTimer();
-  FrameCounters counters;
-  WithGridView(prepared, [&](const auto& view) {
-    using GridT = std::decay_t<decltype(view)>;
-    FrameRenderer<GridT> renderer(view, frame, in.Image->GetPointer(0));
-    counters = renderer.Render();
-  });
+  for (const auto& tracer : tracers)
+  {
+    tracer->Bin();
+  }
+  in.Image->SetNumberOfTuples(pixels);
+  FragmentImage fragments;
+  const FrameCounters counters =
+    RenderFrame(active, settings, in.Image->GetPointer(0), this->FragmentOutput ? &fragments : nullptr);
+  if (this->FragmentOutput)
+  {
+    CopyFragments(fragments, in.FragmentOffsets, in.Fragments);
+    in.FragmentOffsets->Modified();
+    in.Fragments->Modified();
+  }
   in.Image->Modified();
   timer->StopTimer();
   stats.RenderSeconds = timer->GetElapsedTime();
   stats.Rays = counters.Rays;
   stats.Samples = counters.March.Samples;
-  stats.RaysTerminatedEarly = counters.March.RaysTerminatedEarly;
+  stats.RaysTerminatedEarly = counters.RaysTerminatedEarly;
   stats.CellsVisited = counters.March.Locator.CellsVisited;
   stats.WalkSteps = counters.March.Locator.WalkSteps;
   stats.GlobalSearches = counters.March.Locator.GlobalSearches;
@@ -768,6 +506,61 @@ bool vtkCurvilinearRayCaster::Render()
   this->LastStatistics = stats;
   in.FrameKey = key;
   this->ReportedError.clear();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkCurvilinearRayCaster::CompositeFragments(
+  const std::vector<vtkIdTypeArray*>& offsets, const std::vector<vtkDoubleArray*>& fragments)
+{
+  Internals& in = *this->Internal;
+  const long long pixels = static_cast<long long>(this->ImageSize[0]) * this->ImageSize[1];
+  if (offsets.size() != fragments.size())
+  {
+    return this->Fail("fragments: " + std::to_string(offsets.size()) + " offset arrays for " +
+      std::to_string(fragments.size()) + " fragment arrays");
+  }
+  std::vector<FragmentImage> parts(offsets.size());
+  for (std::size_t n = 0; n < parts.size(); ++n)
+  {
+    if (!offsets[n] || !fragments[n] || offsets[n]->GetNumberOfValues() != pixels + 1 ||
+      fragments[n]->GetNumberOfComponents() != 6 ||
+      offsets[n]->GetValue(pixels) != fragments[n]->GetNumberOfTuples())
+    {
+      return this->Fail("fragments of part " + std::to_string(n) + " do not fit an image of " +
+        std::to_string(pixels) + " pixels");
+    }
+    parts[n].Offsets.assign(offsets[n]->GetPointer(0), offsets[n]->GetPointer(0) + pixels + 1);
+    parts[n].Fragments.resize(static_cast<std::size_t>(fragments[n]->GetNumberOfTuples()));
+    const double* values = fragments[n]->GetPointer(0);
+    for (Fragment& f : parts[n].Fragments)
+    {
+      f = { values[0], values[1], { values[2], values[3], values[4], values[5] } };
+      values += 6;
+    }
+  }
+  if (!in.Property)
+  {
+    return this->Fail("no volume property (transfer functions)");
+  }
+  in.Transfer.SetOpacity(in.Property->GetScalarOpacity(0));
+  if (in.Property->GetColorChannels(0) == 1)
+  {
+    in.Transfer.SetGray(in.Property->GetGrayTransferFunction(0));
+  }
+  else
+  {
+    in.Transfer.SetColor(in.Property->GetRGBTransferFunction(0));
+  }
+  std::vector<const FragmentImage*> pointers;
+  for (const FragmentImage& part : parts)
+  {
+    pointers.push_back(&part);
+  }
+  in.Image->SetNumberOfTuples(pixels);
+  vtkCurvilinear::CompositeFragments(pointers, static_cast<int>(pixels), in.Transfer,
+    static_cast<vtkCurvilinear::BlendMode>(this->BlendMode), in.Image->GetPointer(0));
+  in.Image->Modified();
   return true;
 }
 
@@ -791,4 +584,5 @@ void vtkCurvilinearRayCaster::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EarlyTerminationThreshold: " << this->EarlyTerminationThreshold << "\n";
   os << indent << "BlendMode: " << this->BlendMode << "\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
+  os << indent << "FragmentOutput: " << this->FragmentOutput << "\n";
 }

@@ -38,9 +38,13 @@
 
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
+#include <vector> // for std::vector
 
 class vtkCamera;
+class vtkDataObject;
+class vtkDoubleArray;
 class vtkFloatArray;
+class vtkIdTypeArray;
 class vtkLightCollection;
 class vtkStructuredGrid;
 class vtkVolumeProperty;
@@ -74,10 +78,15 @@ public:
   };
 
   ///@{
-  /// The grid to render. Its arrays are read in place, never copied when they hold float
-  /// or double values.
-  void SetInputData(vtkStructuredGrid* grid);
-  vtkStructuredGrid* GetInput();
+  /**
+   * What to render: a vtkStructuredGrid, or a composite dataset (multi-block, partitioned)
+   * whose leaves are vtkStructuredGrid. Blocks are rendered together: where they
+   * interleave along a ray, their stretches are composited in depth order, and blocks
+   * that share a face are each sampled up to it. Arrays are read in place, never copied
+   * when they hold float or double values.
+   */
+  void SetInputData(vtkDataObject* input);
+  vtkDataObject* GetInput();
   ///@}
 
   ///@{
@@ -136,8 +145,10 @@ public:
 
   ///@{
   /**
-   * Optional per-pixel end of each ray (world distance along the ray, one value per pixel
-   * in image order), e.g. from the depth buffer of opaque geometry. Null for no limit.
+   * Optional per-pixel end of each ray, e.g. from the depth buffer of opaque geometry: the
+   * distance along the ray from its origin (the camera position, or for a parallel
+   * projection the ray's point in the plane through the camera position), one value per
+   * pixel in image order. Null for no limit.
    */
   void SetRayEndDistances(vtkFloatArray* distances);
   vtkFloatArray* GetRayEndDistances();
@@ -180,6 +191,37 @@ public:
   vtkBooleanMacro(EmptySpaceSkipping, bool);
   ///@}
 
+  ///@{
+  /**
+   * Instead of the composited image, keep one fragment per stretch of ray in a block:
+   * its depth range along the ray and its own composited colour (default off). A process
+   * that holds only some blocks of a dataset renders its fragments; CompositeFragments()
+   * then composites the fragments of all processes by depth, per pixel, into the image
+   * one process holding every block would render. For maximum and minimum intensity a
+   * fragment holds the extreme value instead of a colour.
+   */
+  vtkSetMacro(FragmentOutput, bool);
+  vtkGetMacro(FragmentOutput, bool);
+  vtkBooleanMacro(FragmentOutput, bool);
+  ///@}
+
+  /**
+   * The last frame's fragments (FragmentOutput on): pixel p's fragments are tuples
+   * Offsets[p] .. Offsets[p+1]-1 (ImageSize[0] * ImageSize[1] + 1 offsets) of Fragments,
+   * 6 components each: t0, t1 (distances along the ray) and premultiplied r, g, b, a (or
+   * extreme value, 0, 0, 1).
+   */
+  vtkIdTypeArray* GetFragmentOffsets();
+  vtkDoubleArray* GetFragments();
+
+  /**
+   * Composites fragments from several sources (e.g. the ranks of a parallel run, each
+   * rendered with this caster's settings and image size) into GetImage(). Returns false
+   * with an error if their sizes do not match the image.
+   */
+  bool CompositeFragments(const std::vector<vtkIdTypeArray*>& offsets,
+    const std::vector<vtkDoubleArray*>& fragments);
+
   /**
    * Renders a frame. Returns false, with an error naming the problem (see
    * GetErrorMessage()), when the grid, the array or the settings cannot be rendered. The
@@ -193,7 +235,10 @@ public:
   /// Why the last Render() failed (empty after a successful one).
   const std::string& GetErrorMessage() const { return this->ErrorMessage; }
 
-  /// Sample distance used by the last frame (the automatic one if SampleDistance is 0).
+  /**
+   * Sample distance used by the last frame (the automatic one if SampleDistance is 0; with
+   * several blocks, each uses its own automatic step and this is the smallest).
+   */
   double GetEffectiveSampleDistance() const;
 
   /// Timings and counts of the last frame.
@@ -202,6 +247,7 @@ public:
     double PrepareSeconds = 0.0; // acceleration structures built for this frame
     double RenderSeconds = 0.0;  // casting the rays
     bool Cached = false;          // nothing changed: the previous image was returned
+    int Blocks = 0;               // structured grids rendered
     long long Rays = 0;
     long long Samples = 0;
     long long RaysTerminatedEarly = 0;
@@ -236,6 +282,7 @@ protected:
   double EarlyTerminationThreshold = 0.995;
   int BlendMode = COMPOSITE_BLEND;
   bool EmptySpaceSkipping = true;
+  bool FragmentOutput = false;
 
 private:
   vtkCurvilinearRayCaster(const vtkCurvilinearRayCaster&) = delete;

@@ -1,9 +1,9 @@
 /**
  * @file   vtkCurvilinearRayMarcher.h
- * @brief  Samples one ray through the grid and composites it front to back.
+ * @brief  Samples a stretch of ray through one grid and composites it front to back.
  *
- * Internal header of CurvilinearVolume::RayCast. Each stretch [T0, T1] of the ray inside
- * the grid is cut into n = ceil((T1 - T0) / step) equal segments of length h <= step and
+ * Internal header of CurvilinearVolume::RayCast. Each stretch [T0, T1] of a ray inside
+ * a grid is cut into n = ceil((T1 - T0) / step) equal segments of length h <= step and
  * sampled at their midpoints: a constant field then gives exactly 1 - exp(-sigma L), and
  * the error of any smooth field falls as h^2. Samples are composited front to back with
  * VTK's opacity correction a' = 1 - (1 - a)^(h / unitDistance):
@@ -23,6 +23,7 @@
 #include "vtkCurvilinearShading.h"
 #include "vtkCurvilinearTransferFunction.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -57,8 +58,50 @@ struct MarchSettings
 struct MarchCounters
 {
   long long Samples = 0;
-  long long RaysTerminatedEarly = 0;
   LocatorCounters Locator;
+};
+
+/// What a ray has gathered so far: composited colour and opacity, or the extreme value.
+struct Accumulator
+{
+  double Color[3] = { 0.0, 0.0, 0.0 };
+  double Alpha = 0.0;
+  double Extreme = 0.0;
+  bool HasExtreme = false;
+
+  void Reset(BlendMode blend)
+  {
+    this->Color[0] = this->Color[1] = this->Color[2] = this->Alpha = 0.0;
+    this->HasExtreme = false;
+    this->Extreme = blend == BlendMode::MinimumIntensity ? HUGE_VAL : -HUGE_VAL;
+  }
+
+  /// Premultiplied RGBA: the composited colour, or the extreme value through the
+  /// transfer functions (no opacity correction) for maximum and minimum intensity.
+  void Finish(const TransferFunction& transfer, BlendMode blend, float rgba[4]) const
+  {
+    double color[3] = { this->Color[0], this->Color[1], this->Color[2] };
+    double alpha = this->Alpha;
+    if (blend != BlendMode::Composite)
+    {
+      alpha = 0.0;
+      color[0] = color[1] = color[2] = 0.0;
+      if (this->HasExtreme)
+      {
+        alpha = std::min(1.0, std::max(0.0, transfer.Opacity.Evaluate(this->Extreme)[0]));
+        const auto c = transfer.Color.Evaluate(this->Extreme);
+        for (int k = 0; k < 3; ++k)
+        {
+          color[k] = c[k] * alpha;
+        }
+      }
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      rgba[k] = static_cast<float>(color[k]);
+    }
+    rgba[3] = static_cast<float>(alpha);
+  }
 };
 
 template <typename GridT>
@@ -76,77 +119,43 @@ public:
   }
 
   /**
-   * Marches one ray. spans are sorted, disjoint and limit where samples are taken; rgba
-   * receives premultiplied colour and opacity.
+   * Samples one stretch of a ray (origin, unit direction, in the grid's local
+   * coordinates) where it overlaps spans (sorted, disjoint), compositing into result.
+   * Returns true when the ray is opaque enough to stop.
    */
-  void March(const Vec3& origin, const Vec3& direction, const std::vector<RayInterval>& intervals,
-    const std::vector<Span>& spans, float rgba[4])
+  bool March(const Vec3& origin, const Vec3& direction, const RayInterval& interval,
+    const std::vector<Span>& spans, Accumulator& result)
   {
-    this->Color[0] = this->Color[1] = this->Color[2] = this->Alpha = 0.0;
-    this->HasExtreme = false;
-    this->Extreme = this->Settings.Blend == BlendMode::MinimumIntensity ? HUGE_VAL : -HUGE_VAL;
-    std::size_t firstSpan = 0;
-    bool terminated = false;
-    for (const RayInterval& interval : intervals)
+    const double length = interval.T1 - interval.T0;
+    const long long n =
+      std::max(1LL, static_cast<long long>(std::ceil(length / this->Settings.Step - 1e-9)));
+    const double h = length / n;
+    this->Exponent = h / this->Settings.UnitDistance;
+    this->Locator.Restart(interval.EntryCell);
+    auto span = std::lower_bound(spans.begin(), spans.end(), interval.T0,
+      [](const Span& s, double t) { return s.T1 < t; });
+    for (; span != spans.end() && span->T0 <= interval.T1; ++span)
     {
-      const double length = interval.T1 - interval.T0;
-      const long long n =
-        std::max(1LL, static_cast<long long>(std::ceil(length / this->Settings.Step - 1e-9)));
-      const double h = length / n;
-      this->Exponent = h / this->Settings.UnitDistance;
-      this->Locator.Restart(interval.EntryCell);
-      while (firstSpan < spans.size() && spans[firstSpan].T1 < interval.T0)
+      // Sample indices whose midpoints fall in the span (clipped to the interval first,
+      // as spans may be unbounded).
+      const double s0 = std::max(span->T0, interval.T0) - interval.T0;
+      const double s1 = std::min(span->T1, interval.T1) - interval.T0;
+      const long long m0 = std::max(0LL, static_cast<long long>(std::ceil(s0 / h - 0.5)));
+      const long long m1 = std::min(n - 1, static_cast<long long>(std::floor(s1 / h - 0.5)));
+      for (long long m = m0; m <= m1; ++m)
       {
-        ++firstSpan;
-      }
-      for (std::size_t s = firstSpan; s < spans.size() && spans[s].T0 <= interval.T1; ++s)
-      {
-        // Sample indices whose midpoints fall in the span (clipped to the interval first,
-        // as spans may be unbounded).
-        const double s0 = std::max(spans[s].T0, interval.T0) - interval.T0;
-        const double s1 = std::min(spans[s].T1, interval.T1) - interval.T0;
-        const long long m0 = std::max(0LL, static_cast<long long>(std::ceil(s0 / h - 0.5)));
-        const long long m1 = std::min(n - 1, static_cast<long long>(std::floor(s1 / h - 0.5)));
-        for (long long m = m0; m <= m1; ++m)
+        if (this->Sample(origin + (interval.T0 + (m + 0.5) * h) * direction, result))
         {
-          const double t = interval.T0 + (m + 0.5) * h;
-          if (this->Sample(origin + t * direction))
-          {
-            terminated = true;
-            break;
-          }
-        }
-        if (terminated)
-        {
-          break;
+          return true;
         }
       }
-      if (terminated)
-      {
-        ++this->Counters.RaysTerminatedEarly;
-        break;
-      }
     }
-    if (this->Settings.Blend != BlendMode::Composite && this->HasExtreme)
-    {
-      const double a = std::min(1.0, std::max(0.0, this->Transfer.Opacity.Evaluate(this->Extreme)[0]));
-      const auto c = this->Transfer.Color.Evaluate(this->Extreme);
-      for (int k = 0; k < 3; ++k)
-      {
-        this->Color[k] = c[k] * a;
-      }
-      this->Alpha = a;
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      rgba[k] = static_cast<float>(this->Color[k]);
-    }
-    rgba[3] = static_cast<float>(this->Alpha);
+    return false;
   }
 
 private:
   /// Takes one sample; returns true when the ray is opaque enough to stop.
-  bool Sample(const Vec3& p)
+  bool Sample(const Vec3& p, Accumulator& result)
   {
     if (!this->Locator.Locate(p))
     {
@@ -171,13 +180,13 @@ private:
     }
     if (this->Settings.Blend != BlendMode::Composite)
     {
-      const bool better = this->Settings.Blend == BlendMode::MaximumIntensity ? s > this->Extreme
-                                                                               : s < this->Extreme;
+      const bool better = this->Settings.Blend == BlendMode::MaximumIntensity ? s > result.Extreme
+                                                                               : s < result.Extreme;
       if (better)
       {
-        this->Extreme = s;
+        result.Extreme = s;
       }
-      this->HasExtreme = true;
+      result.HasExtreme = true;
       return false;
     }
     const double a = this->Transfer.Opacity.Evaluate(s)[0];
@@ -192,13 +201,13 @@ private:
       c = this->Settings.Shader->Shade(c, this->WorldGradient(cellData), p,
         this->Settings.GradientScale);
     }
-    const double weight = (1.0 - this->Alpha) * corrected;
+    const double weight = (1.0 - result.Alpha) * corrected;
     for (int k = 0; k < 3; ++k)
     {
-      this->Color[k] += weight * c[k];
+      result.Color[k] += weight * c[k];
     }
-    this->Alpha += weight;
-    return this->Alpha >= this->Settings.TerminationThreshold;
+    result.Alpha += weight;
+    return result.Alpha >= this->Settings.TerminationThreshold;
   }
 
   /// Gradient of the interpolated scalar in world space, through the inverse Jacobian at
@@ -225,10 +234,6 @@ private:
   TrilinearScalar Scalar;
   long long ScalarGeneration = -1;
   double Exponent = 1.0;
-  double Color[3] = { 0.0, 0.0, 0.0 };
-  double Alpha = 0.0;
-  double Extreme = 0.0;
-  bool HasExtreme = false;
 };
 
 } // namespace vtkCurvilinear

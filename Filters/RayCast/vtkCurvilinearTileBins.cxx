@@ -10,21 +10,38 @@ namespace vtkCurvilinear
 //------------------------------------------------------------------------------
 bool ProjectedRect(const RayCamera& camera, const Vec3* points, int count, PixelRect& rect)
 {
+  Vec3 projected[8];
+  const Vec3* pointers[8];
+  for (int n = 0; n < count; ++n)
+  {
+    if (!camera.Project(points[n], projected[n][0], projected[n][1]))
+    {
+      projected[n][0] = projected[n][1] = std::nan("");
+    }
+    projected[n][2] = camera.Depth(points[n]);
+    pointers[n] = &projected[n];
+  }
+  return RectOfProjected(camera, pointers, count, rect);
+}
+
+//------------------------------------------------------------------------------
+bool RectOfProjected(const RayCamera& camera, const Vec3* const* projected, int count, PixelRect& rect)
+{
   double lo[2] = { HUGE_VAL, HUGE_VAL }, hi[2] = { -HUGE_VAL, -HUGE_VAL };
   bool anyInFront = false, anyUnprojectable = false;
   for (int n = 0; n < count; ++n)
   {
-    anyInFront = anyInFront || camera.Depth(points[n]) >= 0.0;
-    double px, py;
-    if (!camera.Project(points[n], px, py))
+    const Vec3& p = *projected[n];
+    anyInFront = anyInFront || p[2] >= 0.0;
+    if (std::isnan(p[0]))
     {
       anyUnprojectable = true;
       continue;
     }
-    lo[0] = std::min(lo[0], px);
-    lo[1] = std::min(lo[1], py);
-    hi[0] = std::max(hi[0], px);
-    hi[1] = std::max(hi[1], py);
+    lo[0] = std::min(lo[0], p[0]);
+    lo[1] = std::min(lo[1], p[1]);
+    hi[0] = std::max(hi[0], p[0]);
+    hi[1] = std::max(hi[1], p[1]);
   }
   if (!anyInFront)
   {
@@ -35,14 +52,15 @@ bool ProjectedRect(const RayCamera& camera, const Vec3* points, int count, Pixel
     rect = { 0, 0, camera.Width - 1, camera.Height - 1 };
     return true;
   }
-  // Pixel i's ray passes through x = i + 0.5; widen by a pixel against rounding.
-  auto toPixel = [](double x, int size) {
-    return static_cast<int>(std::max(-1.0, std::min(static_cast<double>(size), std::floor(x))));
-  };
-  rect.X0 = std::max(0, toPixel(lo[0] - 0.5, camera.Width) - 1);
-  rect.Y0 = std::max(0, toPixel(lo[1] - 0.5, camera.Height) - 1);
-  rect.X1 = std::min(camera.Width - 1, toPixel(hi[0] - 0.5, camera.Width) + 1);
-  rect.Y1 = std::min(camera.Height - 1, toPixel(hi[1] - 0.5, camera.Height) + 1);
+  // Pixel i's ray passes through x = i + 0.5: the pixels whose centres are inside the
+  // projected hull, widened by a margin far above the rounding of the projection (a ray
+  // through the item has its pixel centre inside the projection of the item's points).
+  constexpr double margin = 1e-4;
+  auto clampToImage = [](double x, int size) { return std::max(-1.0, std::min(static_cast<double>(size), x)); };
+  rect.X0 = std::max(0, static_cast<int>(std::ceil(clampToImage(lo[0] - 0.5 - margin, camera.Width))));
+  rect.Y0 = std::max(0, static_cast<int>(std::ceil(clampToImage(lo[1] - 0.5 - margin, camera.Height))));
+  rect.X1 = std::min(camera.Width - 1, static_cast<int>(std::floor(clampToImage(hi[0] - 0.5 + margin, camera.Width))));
+  rect.Y1 = std::min(camera.Height - 1, static_cast<int>(std::floor(clampToImage(hi[1] - 0.5 + margin, camera.Height))));
   return rect.X0 <= rect.X1 && rect.Y0 <= rect.Y1;
 }
 

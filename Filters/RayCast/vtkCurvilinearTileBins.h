@@ -35,6 +35,12 @@ constexpr int TileSize = 16;
  */
 bool ProjectedRect(const RayCamera& camera, const Vec3* points, int count, PixelRect& rect);
 
+/**
+ * The same from points already projected: (pixel x, pixel y, depth), with NaN pixel
+ * coordinates for points the camera cannot project.
+ */
+bool RectOfProjected(const RayCamera& camera, const Vec3* const* projected, int count, PixelRect& rect);
+
 class TileBins
 {
 public:

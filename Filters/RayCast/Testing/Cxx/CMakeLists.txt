@@ -2,6 +2,7 @@
 # each compares with an analytic result or with another render of the same scene.
 vtk_add_test_cxx(vtkCurvilinearVolumeRayCastCxxTests tests
   NO_VALID NO_OUTPUT NO_DATA
+  TestCurvilinearBlocks.cxx
   TestCurvilinearBoundary.cxx
   TestCurvilinearConsistency.cxx
   TestCurvilinearConvergence.cxx

@@ -81,7 +81,7 @@ int TestCurvilinearErrors(int, char*[])
   ok &= Fails(caster, "unit distance must be positive");
   property->SetScalarOpacityUnitDistance(1.0);
   camera->SetFocalPoint(camera->GetPosition());
-  ok &= Fails(caster, "do not define a view");
+  ok &= Fails(caster, "does not define a view");
   camera->SetFocalPoint(1.5, 1.5, 0.0);
   vtkNew<vtkFloatArray> depths;
   depths->SetNumberOfValues(3);
