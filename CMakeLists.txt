@@ -47,6 +47,19 @@ vtk_module_build(
   TEST_DATA_TARGET          CurvilinearVolume-data
   TEST_INPUT_DATA_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data")
 
+# Python: `from curvilinear_volume import vtkCurvilinearVolumeMapper` (pvpython, or
+# /usr/bin/python3 with the build's python folder on PYTHONPATH).
+vtk_module_wrap_python(
+  MODULES            ${curvilinear_modules}
+  TARGET             CurvilinearVolume::Python
+  PYTHON_PACKAGE     curvilinear_volume
+  MODULE_DESTINATION "python"
+  CMAKE_DESTINATION  "${CMAKE_INSTALL_LIBDIR}/cmake/CurvilinearVolume"
+  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  INSTALL_HEADERS    OFF)
+file(WRITE "${CMAKE_BINARY_DIR}/python/curvilinear_volume/__init__.py"
+  "\"\"\"Curvilinear Volume: direct ray casting of vtkStructuredGrid (VTK modules).\"\"\"\n")
+
 add_subdirectory(Apps)
 add_subdirectory(Data)
 

@@ -6,6 +6,7 @@ set(curvilinear_test_env
   "CURVILINEAR_BUILD=${CMAKE_BINARY_DIR}"
   "CURVILINEAR_SOURCE=${CMAKE_SOURCE_DIR}"
   "CURVILINEAR_SHARED_DATA=${CURVILINEAR_SHARED_DATA}"
+  "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
   "PYTHONDONTWRITEBYTECODE=1")
 
 function (curvilinear_add_python_test name script)
@@ -17,3 +18,4 @@ function (curvilinear_add_python_test name script)
 endfunction ()
 
 curvilinear_add_python_test(CLI.ExampleScene test_example_scene.py)
+curvilinear_add_python_test(Python.Wrapping test_python_wrapping.py)
