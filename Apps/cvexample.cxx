@@ -1,4 +1,5 @@
-// cvexample: writes the example terrain-plume grid (vtkTerrainPlumeSource) as .vts.
+// cvexample: writes the example terrain-plume grid (vtkTerrainPlumeSource) as .vts
+// (inline binary, so that any VTK or ParaView reads it).
 //
 //   cvexample OUT.vts [--dimensions NX NY NZ] [--offset X Y Z] [--double]
 #include "vtkNew.h"
@@ -53,6 +54,9 @@ int main(int argc, char* argv[])
   }
   vtkNew<vtkXMLStructuredGridWriter> writer;
   writer->SetFileName(output.c_str());
+  // Inline binary rather than VTK's default appended data: Debian 12's libexpat breaks
+  // stock VTK 9.2 readers (ParaView's too) on appended data, and the file is for them.
+  writer->SetDataModeToBinary();
   writer->SetInputConnection(source->GetOutputPort());
   if (!writer->Write())
   {

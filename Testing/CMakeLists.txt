@@ -3,6 +3,7 @@
 set(curvilinear_test_env
   "CVRENDER=$<TARGET_FILE:cvrender>"
   "CVEXAMPLE=$<TARGET_FILE:cvexample>"
+  "CVREFERENCE=$<TARGET_FILE:cvreference>"
   "CURVILINEAR_BUILD=${CMAKE_BINARY_DIR}"
   "CURVILINEAR_SOURCE=${CMAKE_SOURCE_DIR}"
   "CURVILINEAR_SHARED_DATA=${CURVILINEAR_SHARED_DATA}"
@@ -19,3 +20,6 @@ endfunction ()
 
 curvilinear_add_python_test(CLI.ExampleScene test_example_scene.py)
 curvilinear_add_python_test(Python.Wrapping test_python_wrapping.py)
+
+add_subdirectory(Reference)
+add_subdirectory(HardGrids)

@@ -290,8 +290,6 @@ private:
     long long& boundaryTests) const
   {
     const BoundarySurface& boundary = *this->Frame.Boundary;
-    WatertightRay watertight;
-    watertight.Set(ray.Origin, ray.Direction);
     ray.Hits.clear();
     for (int n = this->Quads.Begin(tile); n < this->Quads.End(tile); ++n)
     {
@@ -307,7 +305,7 @@ private:
       {
         points[c] = this->Grid.Point(corners[c]);
       }
-      boundary.IntersectQuad(q, watertight, points, cell, ray.Hits);
+      boundary.IntersectQuad(q, ray.Origin, ray.Direction, points, cell, ray.Hits);
       ++boundaryTests;
     }
     BuildIntervals(ray.Hits, tNear, tFar, this->Frame.DepthTolerance, ray.Intervals);

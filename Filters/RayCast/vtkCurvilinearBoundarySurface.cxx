@@ -1,6 +1,6 @@
 // Boundary faces of a structured grid and ray-in-grid intervals (see the header).
-// Compiled with floating-point contraction off: the watertight test needs the edge
-// functions of a shared edge to be exact negatives of each other in both triangles.
+// Compiled with floating-point contraction off, so that a patch and its neighbour compute
+// the quantities of their shared edge identically.
 #include "vtkCurvilinearBoundarySurface.h"
 
 #include <algorithm>
@@ -10,10 +10,21 @@ namespace vtkCurvilinear
 {
 
 //------------------------------------------------------------------------------
+namespace
+{
+/// Per-ray constants of the watertight ray-triangle test of Woop, Benthin and Wald.
+struct WatertightRay
+{
+  Vec3 Origin;
+  int Kx, Ky, Kz;
+  double Sx, Sy, Sz;
+
+  void Set(const Vec3& origin, const Vec3& direction);
+};
+
 void WatertightRay::Set(const Vec3& origin, const Vec3& direction)
 {
   this->Origin = origin;
-  this->Direction = direction;
   const double ax = std::fabs(direction[0]), ay = std::fabs(direction[1]),
                az = std::fabs(direction[2]);
   this->Kz = (ax > ay) ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
@@ -27,10 +38,12 @@ void WatertightRay::Set(const Vec3& origin, const Vec3& direction)
   this->Sy = direction[this->Ky] / direction[this->Kz];
   this->Sz = 1.0 / direction[this->Kz];
 }
-
-//------------------------------------------------------------------------------
+/**
+ * Watertight intersection (Woop, Benthin and Wald, JCGT 2013) of a ray with triangle
+ * (a, b, c); on a hit, the depth and whether (b - a) x (c - a) faces against the ray.
+ */
 bool IntersectTriangle(const WatertightRay& ray, const Vec3& a, const Vec3& b, const Vec3& c,
-  double& t, double barycentric[3], bool& facesRay)
+  double& t, bool& facesRay)
 {
   const Vec3 A = a - ray.Origin, B = b - ray.Origin, C = c - ray.Origin;
   const int kx = ray.Kx, ky = ray.Ky, kz = ray.Kz;
@@ -67,12 +80,99 @@ bool IntersectTriangle(const WatertightRay& ray, const Vec3& a, const Vec3& b, c
   }
   const double Az = ray.Sz * A[kz], Bz = ray.Sz * B[kz], Cz = ray.Sz * C[kz];
   t = (U * Az + V * Bz + W * Cz) / det;
-  barycentric[0] = U / det;
-  barycentric[1] = V / det;
-  barycentric[2] = W / det;
   // det = -(n . D) / |D_kz| for n = (b - a) x (c - a), whichever axis kz is.
   facesRay = det > 0.0;
   return true;
+}
+
+} // namespace
+
+//------------------------------------------------------------------------------
+int IntersectPatch(const Vec3& origin, const Vec3& direction, const Vec3 corners[4],
+  double t[2], bool facesRay[2])
+{
+  // A patch with a collapsed edge (a pole, a wedge) is the flat triangle of its other
+  // three corners: the watertight triangle test is exact there, and keeps rays through
+  // the collapsed point (shared by every patch around a pole) from slipping through.
+  const double size = MaxAbs(corners[2] - corners[0]) + MaxAbs(corners[3] - corners[1]);
+  for (int edge = 0; edge < 4; ++edge)
+  {
+    if (MaxAbs(corners[(edge + 1) % 4] - corners[edge]) <= 1e-12 * size)
+    {
+      WatertightRay ray;
+      ray.Set(origin, direction);
+      const Vec3& a = corners[(edge + 1) % 4];
+      const Vec3& b = corners[(edge + 2) % 4];
+      const Vec3& c = corners[(edge + 3) % 4];
+      // (b - a) x (c - a) has the orientation of dB/du x dB/dv.
+      return IntersectTriangle(ray, a, b, c, t[0], facesRay[0]) ? 1 : 0;
+    }
+  }
+
+  // Reshetov's geometric method: the ray meets the segment between the patch's points at
+  // parameter u on edges v = 0 and v = 1 where a quadratic in u vanishes.
+  constexpr double tolerance = 1e-8; // patch coordinates accepted beyond [0, 1]
+  const Vec3 p00 = corners[0] - origin, p10 = corners[1] - origin;
+  const Vec3 e10 = corners[1] - corners[0], e11 = corners[2] - corners[1],
+             e00 = corners[3] - corners[0];
+  const Vec3 normal = Cross(e10, corners[3] - corners[2]);
+  const double a = Dot(Cross(p00, direction), e00);
+  const double c = Dot(normal, direction);
+  const double b = Dot(Cross(p10, direction), e11) - (a + c);
+  double roots[2];
+  int candidates = 0;
+  if (c == 0.0)
+  {
+    if (b == 0.0)
+    {
+      return 0; // degenerate patch, or a ray along it
+    }
+    roots[candidates++] = -a / b;
+  }
+  else
+  {
+    const double discriminant = b * b - 4.0 * a * c;
+    if (discriminant < 0.0)
+    {
+      return 0;
+    }
+    const double q = -0.5 * (b + std::copysign(std::sqrt(discriminant), b));
+    roots[candidates++] = q / c;
+    if (q != 0.0)
+    {
+      roots[candidates++] = a / q;
+    }
+  }
+  int hits = 0;
+  for (int r = 0; r < candidates; ++r)
+  {
+    const double u = roots[r];
+    if (!(u >= -tolerance && u <= 1.0 + tolerance))
+    {
+      continue;
+    }
+    // Closest approach of the ray and the patch's v-segment at u.
+    const Vec3 pa = (1.0 - u) * p00 + u * p10;
+    const Vec3 pb = (1.0 - u) * e00 + u * e11;
+    const Vec3 n = Cross(direction, pb);
+    const double length2 = Dot(n, n);
+    if (!(length2 > 0.0))
+    {
+      continue; // the ray runs along the segment
+    }
+    const Vec3 m = Cross(n, pa);
+    const double v = Dot(m, direction) / length2;
+    if (!(v >= -tolerance && v <= 1.0 + tolerance))
+    {
+      continue;
+    }
+    t[hits] = Dot(m, pb) / length2;
+    // dB/du x dB/dv at (u, v).
+    const Vec3 du = (1.0 - v) * e10 + v * (corners[2] - corners[3]);
+    facesRay[hits] = Dot(Cross(du, pb), direction) < 0.0;
+    ++hits;
+  }
+  return hits;
 }
 
 //------------------------------------------------------------------------------
@@ -215,72 +315,16 @@ void BoundarySurface::Quad(long long q, long long corners[4], long long& cell) c
 }
 
 //------------------------------------------------------------------------------
-bool RefineOnPatch(const Vec3& origin, const Vec3& direction, const Vec3 corners[4], double& t,
-  double u, double v)
-{
-  // B(u, v) = c0 + u e1 + v e3 + u v twist, corners in face order (0,0) (1,0) (1,1) (0,1).
-  const Vec3 e1 = corners[1] - corners[0], e3 = corners[3] - corners[0];
-  const Vec3 twist = corners[2] - corners[3] - corners[1] + corners[0];
-  const double size = MaxAbs(e1) + MaxAbs(e3) + 1e-300;
-  double tt = t;
-  for (int iteration = 0; iteration < 8; ++iteration)
-  {
-    const Vec3 patch = corners[0] + u * e1 + v * e3 + (u * v) * twist;
-    const Vec3 residual = origin + tt * direction - patch;
-    if (MaxAbs(residual) <= 1e-12 * size)
-    {
-      break;
-    }
-    // Jacobian of the residual in (t, u, v): columns d, -dB/du, -dB/dv.
-    Mat3 jacobian;
-    jacobian.Col[0] = direction;
-    jacobian.Col[1] = -1.0 * (e1 + v * twist);
-    jacobian.Col[2] = -1.0 * (e3 + u * twist);
-    Mat3 inverse;
-    if (!Invert(jacobian, inverse))
-    {
-      return false; // the ray runs along the patch
-    }
-    const Vec3 step = inverse * residual;
-    tt -= step[0];
-    u -= step[1];
-    v -= step[2];
-  }
-  const Vec3 residual = origin + tt * direction - (corners[0] + u * e1 + v * e3 + (u * v) * twist);
-  constexpr double margin = 1e-6;
-  if (!(MaxAbs(residual) <= 1e-9 * size) || u < -margin || u > 1 + margin || v < -margin ||
-    v > 1 + margin || !(std::fabs(tt - t) <= size))
-  {
-    return false;
-  }
-  t = tt;
-  return true;
-}
-
-//------------------------------------------------------------------------------
-void BoundarySurface::IntersectQuad(long long q, const WatertightRay& ray,
+void BoundarySurface::IntersectQuad(long long q, const Vec3& origin, const Vec3& direction,
   const Vec3 corners[4], long long cell, std::vector<BoundaryHit>& hits) const
 {
   const bool inward = this->FacesInward(q);
-  // Face-local (u, v) of the corners of the two triangles: (c0, c1, c2) and (c0, c2, c3).
-  static const int triangles[2][3] = { { 0, 1, 2 }, { 0, 2, 3 } };
-  static const double uv[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
-  for (const auto& triangle : triangles)
+  double t[2];
+  bool facesRay[2];
+  const int count = IntersectPatch(origin, direction, corners, t, facesRay);
+  for (int n = 0; n < count; ++n)
   {
-    double t, weights[3];
-    bool facesRay;
-    if (IntersectTriangle(ray, corners[triangle[0]], corners[triangle[1]], corners[triangle[2]],
-          t, weights, facesRay))
-    {
-      double u = 0.0, v = 0.0;
-      for (int c = 0; c < 3; ++c)
-      {
-        u += weights[c] * uv[triangle[c]][0];
-        v += weights[c] * uv[triangle[c]][1];
-      }
-      RefineOnPatch(ray.Origin, ray.Direction, corners, t, u, v);
-      hits.push_back({ t, facesRay != inward, cell });
-    }
+    hits.push_back({ t[n], facesRay[n] != inward, cell });
   }
 }
 

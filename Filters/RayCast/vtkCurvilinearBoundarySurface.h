@@ -2,17 +2,21 @@
  * @file   vtkCurvilinearBoundarySurface.h
  * @brief  The six boundary faces of a structured grid and where a ray is inside the grid.
  *
- * Internal header of CurvilinearVolume::RayCast. Each boundary quad is split into two
- * triangles along a diagonal fixed in face-local index order, so that coincident faces
- * (periodic seams, C-grid cuts) produce identical triangles, and rays are intersected with
- * them by the watertight test of Woop, Benthin and Wald (JCGT 2013): a ray that passes
- * through a shared edge or vertex hits at least one of the triangles there, so no ray slips
- * between two faces. Each hit is then moved from the triangles onto the quad's bilinear
- * patch, the cells' true face. Hits at the same depth on the same side are one crossing. Sorted hits
- * with their sense (entering or leaving) give the intervals of the ray inside the grid,
- * for any number of re-entries (non-convex grids), together with the boundary cell each
- * interval starts in. Quads are implicit (face, a, b); the only stored data is one bit per
- * quad saying which side of its triangles faces out.
+ * Internal header of CurvilinearVolume::RayCast. The grid's boundary is made of the
+ * bilinear patches that bound its trilinear cells, one per boundary quad; rays are
+ * intersected with the patches themselves (the geometric ray/bilinear-patch test of
+ * Reshetov, "Cool Patches", Ray Tracing Gems 2019), so a ray's stretch inside the grid is
+ * exactly where the cells are, also for strongly twisted faces that two triangles would
+ * misplace. A line may cross a patch twice. A patch with a collapsed edge (poles, wedges)
+ * is a flat triangle, intersected with the watertight test of Woop, Benthin and Wald. Patch coordinates are accepted with a small
+ * tolerance beyond [0,1]: a ray through an edge or a vertex shared by several patches is
+ * then seen by all of them, and the crossings at the same depth with the same sense are
+ * merged into one, so no ray slips between faces (and coincident faces, periodic seams or
+ * C-grid cuts, give an exit and an entry at the same depth). Sorted crossings with their
+ * sense (entering or leaving) give the intervals of the ray inside the grid, for any
+ * number of re-entries (non-convex grids), together with the boundary cell each interval
+ * starts in. Quads are implicit (face, a, b); the only stored data is one bit per quad
+ * saying which side of the patch faces out.
  */
 #ifndef vtkCurvilinearBoundarySurface_h
 #define vtkCurvilinearBoundarySurface_h
@@ -41,35 +45,13 @@ struct RayInterval
   long long EntryCell;
 };
 
-/// Per-ray constants of the watertight ray-triangle test.
-struct WatertightRay
-{
-  Vec3 Origin;
-  Vec3 Direction;
-  int Kx, Ky, Kz;
-  double Sx, Sy, Sz;
-
-  void Set(const Vec3& origin, const Vec3& direction);
-};
-
 /**
- * Watertight intersection of a ray with triangle (a, b, c). On a hit returns true with the
- * depth, the barycentric coordinates of the hit (weights of a, b, c) and whether
- * (b - a) x (c - a) faces against the ray direction.
+ * Crossings of the line origin + t direction with the bilinear patch of corners c0 (0,0),
+ * c1 (1,0), c2 (1,1), c3 (0,1): up to two, each with its depth t (any sign) and whether
+ * the patch normal dB/du x dB/dv faces against the direction. Returns their number.
  */
-bool IntersectTriangle(const WatertightRay& ray, const Vec3& a, const Vec3& b, const Vec3& c,
-  double& t, double barycentric[3], bool& facesRay);
-
-/**
- * Moves a hit found on a quad's triangles onto the quad's bilinear patch, the true face
- * of the trilinear cells: Newton on o + t d = B(u, v) from the triangle hit (t, u, v).
- * The triangles only decide that (and roughly where) the ray crosses, which keeps the
- * crossing watertight; the depth comes from the patch, so that a ray's stretch inside the
- * grid is exactly where the cells are. Returns false, leaving t, if Newton does not settle
- * on the patch (the caller keeps the triangle's depth).
- */
-bool RefineOnPatch(const Vec3& origin, const Vec3& direction, const Vec3 corners[4], double& t,
-  double u, double v);
+int IntersectPatch(const Vec3& origin, const Vec3& direction, const Vec3 corners[4],
+  double t[2], bool facesRay[2]);
 
 /**
  * Turns the crossings of one ray (any order) into the sorted intervals where the ray is
@@ -108,17 +90,18 @@ public:
    */
   void Quad(long long q, long long corners[4], long long& cell) const;
 
-  /// Whether (c1 - c0) x (c2 - c0) of quad q points into the grid.
+  /// Whether the patch normal of quad q (dB/du x dB/dv) points into the grid.
   bool FacesInward(long long q) const
   {
     return (this->InwardBits[static_cast<std::size_t>(q >> 6)] >> (q & 63)) & 1u;
   }
 
+  /// Whether dB/du x dB/dv of quad q's patch points into the grid.
   /**
-   * Intersects quad q's two triangles (corners already loaded) with a ray, appending the
+   * Intersects quad q's patch (corners already loaded) with a ray, appending the
    * crossings to hits.
    */
-  void IntersectQuad(long long q, const WatertightRay& ray, const Vec3 corners[4],
+  void IntersectQuad(long long q, const Vec3& origin, const Vec3& direction, const Vec3 corners[4],
     long long cell, std::vector<BoundaryHit>& hits) const;
 
   std::size_t MemorySize() const { return this->InwardBits.size() * sizeof(std::uint64_t); }
@@ -152,8 +135,8 @@ void BoundarySurface::Build(const GridT& grid)
     this->Quad(q, corners, cell);
     const Vec3 c0 = grid.Point(corners[0]), c1 = grid.Point(corners[1]),
                c2 = grid.Point(corners[2]), c3 = grid.Point(corners[3]);
-    // The quad's normal (as its first triangle orients it), against the direction from
-    // the face into its cell: the mean of the four cell edges that leave the face.
+    // The patch normal at its centre (dB/du x dB/dv = (c2 - c0) x (c3 - c1) / 2), against
+    // the direction from the face's centre to its cell's.
     const Vec3 normal = Cross(c2 - c0, c3 - c1);
     int cellIjk[3];
     grid.CellIndex(cell, cellIjk);

@@ -1,8 +1,8 @@
-// Unit tests of where a ray is inside the grid: the watertight triangle test (orientation,
-// rays through shared edges and vertices), the turning of crossings into intervals
-// (seams, duplicates, grazing rays, rays starting inside), and, on a non-convex C-shaped
-// grid that rays leave and re-enter, intervals against an exhaustive point-in-cell test
-// along each ray.
+// Unit tests of where a ray is inside the grid: the ray/bilinear-patch test (orientation,
+// two crossings of a saddle, rays through shared edges and vertices), the turning of
+// crossings into intervals (seams, duplicates, grazing rays, rays starting inside), and,
+// on a non-convex C-shaped grid that rays leave and re-enter and on strongly twisted
+// cells, intervals against an exhaustive point-in-cell test along each ray.
 #include "vtkCurvilinearBoundarySurface.h"
 #include "vtkCurvilinearGridView.h"
 
@@ -11,6 +11,7 @@
 #include "vtkNew.h"
 
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -28,22 +29,29 @@ bool Expect(bool condition, const std::string& what)
   return condition;
 }
 
-bool TestTriangle()
+bool TestPatch()
 {
   bool ok = true;
-  const Vec3 a(0, 0, 0), b(1, 0, 0), c(1, 1, 0);
-  WatertightRay down, up;
-  down.Set(Vec3(0.7, 0.2, 1.0), Vec3(0, 0, -1));
-  up.Set(Vec3(0.7, 0.2, -2.0), Vec3(0, 0, 1));
-  double t, weights[3];
-  bool facing;
-  ok &= Expect(IntersectTriangle(down, a, b, c, t, weights, facing) && std::fabs(t - 1.0) < 1e-15 && facing,
+  const Vec3 square[4] = { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0) };
+  double t[2];
+  bool facing[2];
+  ok &= Expect(IntersectPatch(Vec3(0.7, 0.2, 1.0), Vec3(0, 0, -1), square, t, facing) == 1 &&
+      std::fabs(t[0] - 1.0) < 1e-15 && facing[0],
     "ray against the normal hits at t = 1 and sees the front");
-  ok &= Expect(IntersectTriangle(up, a, b, c, t, weights, facing) && std::fabs(t - 2.0) < 1e-15 && !facing,
+  ok &= Expect(IntersectPatch(Vec3(0.7, 0.2, -2.0), Vec3(0, 0, 1), square, t, facing) == 1 &&
+      std::fabs(t[0] - 2.0) < 1e-15 && !facing[0],
     "ray along the normal sees the back");
-  // A 2 x 2 patch of quads, bent at its centre vertex, split into eight triangles the way
-  // the boundary is. Rays through its interior edges and its centre vertex, in many
-  // directions that cross it, must hit at least one triangle.
+  const Vec3 saddle[4] = { Vec3(0, 0, 0), Vec3(1, 0, 0.8), Vec3(1, 1, 0), Vec3(0, 1, 0.8) };
+  // Along the diagonal the saddle's height is 1.6 s (1 - s): z = 0.3 at s = 1/4 and 3/4.
+  const Vec3 diagonal = Normalized(Vec3(1, 1, 0));
+  const int twice = IntersectPatch(Vec3(-0.5, -0.5, 0.3), diagonal, saddle, t, facing);
+  const double first = std::min(t[0], t[1]), second = std::max(t[0], t[1]);
+  ok &= Expect(twice == 2 && facing[0] != facing[1] &&
+      std::fabs(first - 0.75 * std::sqrt(2.0)) < 1e-12 && std::fabs(second - 1.25 * std::sqrt(2.0)) < 1e-12,
+    "a line crosses a saddle twice, once each way, where it should");
+
+  // A 2 x 2 patch of quads, bent at its centre vertex. Rays through its interior edges
+  // and its centre vertex, in many directions that cross it, must hit at least one patch.
   Vec3 mesh[3][3];
   for (int j = 0; j < 3; ++j)
   {
@@ -61,23 +69,18 @@ bool TestTriangle()
     const Vec3& centre = mesh[1][1];
     const Vec3& other = (n % 3 == 0) ? mesh[0][0] : ((n % 3 == 1) ? mesh[1][2] : mesh[2][1]);
     const Vec3 target = (n % 5 == 0) ? centre : centre + s * (other - centre);
-    // Steeper than the patch's slopes (at most 0.3), so the ray crosses it rather than
-    // touching its peak or ridge from outside.
+    // Steeper than the patches' slopes (at most 0.3), so the ray crosses them rather than
+    // touching the peak from outside.
     const Vec3 direction = Normalized(Vec3(random->GetNextRangeValue(-0.4, 0.4),
       random->GetNextRangeValue(-0.4, 0.4), -1.0));
-    WatertightRay ray;
-    ray.Set(target - 3.0 * direction, direction);
+    const Vec3 origin = target - 3.0 * direction;
     bool hit = false;
     for (int j = 0; j < 2; ++j)
     {
       for (int i = 0; i < 2; ++i)
       {
-        const Vec3& c0 = mesh[j][i];
-        const Vec3& c1 = mesh[j][i + 1];
-        const Vec3& c2 = mesh[j + 1][i + 1];
-        const Vec3& c3 = mesh[j + 1][i];
-        hit = hit || IntersectTriangle(ray, c0, c1, c2, t, weights, facing) ||
-          IntersectTriangle(ray, c0, c2, c3, t, weights, facing);
+        const Vec3 corners[4] = { mesh[j][i], mesh[j][i + 1], mesh[j + 1][i + 1], mesh[j + 1][i] };
+        hit = hit || IntersectPatch(origin, direction, corners, t, facing) > 0;
       }
     }
     misses += !hit;
@@ -119,15 +122,14 @@ bool TestIntervals()
   return ok;
 }
 
-/// A C-shaped grid: three quarters of an annulus, radii 1..2, z in [0, 1].
-struct CGrid
+/// A small grid given by a point function, with an exhaustive point-in-cell test.
+struct TestGrid
 {
   std::vector<double> Coordinates;
   GridView<double, double> View;
 
-  CGrid()
+  TestGrid(const int dims[3], const std::function<Vec3(int, int, int)>& position)
   {
-    const int dims[3] = { 25, 5, 5 }; // odd layers displaced, faces (even) planar
     View.SetPointDimensions(dims);
     for (int k = 0; k < dims[2]; ++k)
     {
@@ -135,11 +137,8 @@ struct CGrid
       {
         for (int i = 0; i < dims[0]; ++i)
         {
-          const double angle = 1.5 * vtkMath::Pi() * i / (dims[0] - 1);
-          const double r = 1.0 + j / (dims[1] - 1.0) + 0.05 * std::sin(3.0 * angle) * (j % 2);
-          Coordinates.push_back(r * std::cos(angle));
-          Coordinates.push_back(r * std::sin(angle));
-          Coordinates.push_back(k / (dims[2] - 1.0) + 0.05 * (k % 2) * std::cos(angle));
+          const Vec3 p = position(i, j, k);
+          Coordinates.insert(Coordinates.end(), { p[0], p[1], p[2] });
         }
       }
     }
@@ -183,26 +182,28 @@ struct CGrid
   }
 };
 
-bool TestNonConvexGrid()
+/**
+ * Random rays through grid's neighbourhood: the intervals from the boundary patches
+ * against an exhaustive point-in-cell test at dense samples along each ray.
+ */
+bool CheckIntervals(const TestGrid& grid, const Vec3& lo, const Vec3& hi, int minimumReentering,
+  const std::string& name)
 {
-  CGrid grid;
   BoundarySurface boundary;
   boundary.Build(grid.View);
   vtkNew<vtkMinimalStandardRandomSequence> random;
   random->SetSeed(11);
-  int rays = 0, reentering = 0, mismatches = 0;
+  int reentering = 0, mismatches = 0, inside = 0;
   std::vector<BoundaryHit> hits;
   std::vector<RayInterval> intervals;
+  const double size = Norm(hi - lo);
   for (int n = 0; n < 200; ++n)
   {
-    // Rays through the grid's neighbourhood from outside, in random directions.
-    const Vec3 target(random->GetNextRangeValue(-2, 2), random->GetNextRangeValue(-2, 2),
-      random->GetNextRangeValue(0.1, 0.9));
+    const Vec3 target(random->GetNextRangeValue(lo[0], hi[0]), random->GetNextRangeValue(lo[1], hi[1]),
+      random->GetNextRangeValue(lo[2], hi[2]));
     const Vec3 direction = Normalized(Vec3(random->GetNextRangeValue(-1, 1),
-      random->GetNextRangeValue(-1, 1), random->GetNextRangeValue(-0.3, 0.3)));
-    const Vec3 origin = target - 5.0 * direction;
-    WatertightRay ray;
-    ray.Set(origin, direction);
+      random->GetNextRangeValue(-1, 1), random->GetNextRangeValue(-0.5, 0.5)));
+    const Vec3 origin = target - size * direction;
     hits.clear();
     for (long long q = 0; q < boundary.NumberOfQuads(); ++q)
     {
@@ -213,36 +214,64 @@ bool TestNonConvexGrid()
       {
         points[c] = grid.View.Point(corners[c]);
       }
-      boundary.IntersectQuad(q, ray, points, cell, hits);
+      boundary.IntersectQuad(q, origin, direction, points, cell, hits);
     }
     BuildIntervals(hits, 0.0, HUGE_VAL, 1e-9, intervals);
-    ++rays;
     reentering += intervals.size() > 1;
-    for (double t = 0.0; t < 10.0; t += 0.02)
+    for (double t = 0.0; t < 2.0 * size; t += 0.01 * size)
     {
       bool byIntervals = false, nearEnd = false;
       for (const RayInterval& interval : intervals)
       {
         byIntervals = byIntervals || (t >= interval.T0 && t <= interval.T1);
-        nearEnd = nearEnd || std::fabs(t - interval.T0) < 1e-6 || std::fabs(t - interval.T1) < 1e-6;
+        nearEnd = nearEnd || std::fabs(t - interval.T0) < 1e-6 * size ||
+          std::fabs(t - interval.T1) < 1e-6 * size;
       }
+      inside += byIntervals;
       if (!nearEnd && byIntervals != grid.Inside(origin + t * direction))
       {
         ++mismatches;
       }
     }
   }
-  std::cout << rays << " rays, " << reentering << " leave and re-enter, " << mismatches
-            << " samples where intervals and cells disagree\n";
-  return Expect(reentering > 10, "rays re-enter the C-shaped grid") &&
-    Expect(mismatches == 0, "intervals match the cells exactly");
+  std::cout << name << ": 200 rays, " << reentering << " leave and re-enter, " << inside
+            << " samples inside, " << mismatches << " where intervals and cells disagree\n";
+  return Expect(reentering >= minimumReentering, name + ": rays re-enter") &&
+    Expect(inside > 1000, name + ": rays cross the grid") &&
+    Expect(mismatches == 0, name + ": intervals match the cells exactly");
+}
+
+bool TestGrids()
+{
+  bool ok = true;
+  // Three quarters of an annulus (a C shape), radii 1..2, odd layers displaced, so rays
+  // leave and re-enter and faces are non-planar.
+  const int annulus[3] = { 25, 5, 5 };
+  ok &= CheckIntervals(TestGrid(annulus, [](int i, int j, int k) {
+    const double angle = 1.5 * vtkMath::Pi() * i / 24.0;
+    const double r = 1.0 + j / 4.0 + 0.05 * std::sin(3.0 * angle) * (j % 2);
+    return Vec3(r * std::cos(angle), r * std::sin(angle), k / 4.0 + 0.05 * (k % 2) * std::cos(angle));
+  }), Vec3(-2, -2, 0.1), Vec3(2, 2, 0.9), 10, "C-shaped grid");
+  // One cell whose top is turned 40 degrees: strongly twisted side faces.
+  const int cell[3] = { 2, 2, 2 };
+  ok &= CheckIntervals(TestGrid(cell, [](int i, int j, int k) {
+    const double angle = k * 40.0 * vtkMath::Pi() / 180.0, x = 4.0 * i - 2.0, y = 4.0 * j - 2.0;
+    return Vec3(x * std::cos(angle) - y * std::sin(angle), x * std::sin(angle) + y * std::cos(angle), 0.5 * k);
+  }), Vec3(-2, -2, 0), Vec3(2, 2, 0.5), 0, "twisted cell");
+  // A column whose layers turn 6 degrees more each.
+  const int column[3] = { 4, 4, 8 };
+  ok &= CheckIntervals(TestGrid(column, [](int i, int j, int k) {
+    const double angle = k * 6.0 * vtkMath::Pi() / 180.0, x = i - 1.5, y = j - 1.5;
+    return Vec3(x * std::cos(angle) - y * std::sin(angle), x * std::sin(angle) + y * std::cos(angle), 0.5 * k);
+  }), Vec3(-1.5, -1.5, 0), Vec3(1.5, 1.5, 3.5), 0, "twisted column");
+  return ok;
 }
 } // namespace
 
 int TestCurvilinearBoundary(int, char*[])
 {
-  bool ok = TestTriangle();
+  bool ok = TestPatch();
   ok &= TestIntervals();
-  ok &= TestNonConvexGrid();
+  ok &= TestGrids();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
