@@ -244,11 +244,24 @@ private:
 
 //------------------------------------------------------------------------------
 FrameCounters RenderFrame(const std::vector<const BlockTracer*>& blocks,
-  const FrameSettings& settings, float* image, FragmentImage* fragments)
+  const FrameSettings& settings, float* image, FragmentImage* fragments,
+  const std::function<bool(double)>& progress, bool& completed)
 {
   TileRenderer renderer(blocks, settings, image, fragments != nullptr);
-  vtkSMPTools::For(0, renderer.NumberOfTiles(), 1, renderer);
-  if (fragments)
+  const int tiles = renderer.NumberOfTiles();
+  const int band = std::max(1, tiles / 20);
+  completed = true;
+  for (int first = 0; first < tiles; first += band)
+  {
+    const int last = std::min(tiles, first + band);
+    vtkSMPTools::For(first, last, 1, renderer);
+    if (!progress(static_cast<double>(last) / tiles))
+    {
+      completed = last == tiles;
+      break;
+    }
+  }
+  if (fragments && completed)
   {
     renderer.Collect(*fragments);
   }

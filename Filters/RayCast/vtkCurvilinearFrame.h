@@ -23,6 +23,7 @@
 
 #include "vtkCurvilinearBlockTracer.h"
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -66,10 +67,13 @@ struct FrameCounters
 
 /**
  * Renders blocks (already binned) into image (width * height RGBA, bottom row first) or,
- * when fragments is not null, into fragments.
+ * when fragments is not null, into fragments. The image is rendered in about twenty
+ * bands of tiles; after each, progress(fraction done) is called on the calling thread,
+ * and the frame stops (returning completed = false) when it returns false.
  */
 FrameCounters RenderFrame(const std::vector<const BlockTracer*>& blocks,
-  const FrameSettings& settings, float* image, FragmentImage* fragments);
+  const FrameSettings& settings, float* image, FragmentImage* fragments,
+  const std::function<bool(double)>& progress, bool& completed);
 
 /**
  * Composites the fragments of several processes (or block groups) into image: per pixel,

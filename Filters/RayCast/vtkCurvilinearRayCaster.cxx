@@ -6,6 +6,7 @@
 #include "vtkCurvilinearPreparedGrid.h"
 
 #include "vtkCamera.h"
+#include "vtkCommand.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDoubleArray.h"
@@ -314,6 +315,7 @@ std::string vtkCurvilinearRayCaster::UseThreadedBackend()
 bool vtkCurvilinearRayCaster::Render()
 {
   this->ErrorMessage.clear();
+  this->AbortRender = false;
   Internals& in = *this->Internal;
   Statistics stats;
   vtkNew<vtkTimerLog> timer;
@@ -484,8 +486,20 @@ bool vtkCurvilinearRayCaster::Render()
   }
   in.Image->SetNumberOfTuples(pixels);
   FragmentImage fragments;
-  const FrameCounters counters =
-    RenderFrame(active, settings, in.Image->GetPointer(0), this->FragmentOutput ? &fragments : nullptr);
+  bool completed;
+  auto progress = [this](double fraction) {
+    this->InvokeEvent(vtkCommand::ProgressEvent, &fraction);
+    return !this->AbortRender;
+  };
+  const FrameCounters counters = RenderFrame(active, settings, in.Image->GetPointer(0),
+    this->FragmentOutput ? &fragments : nullptr, progress, completed);
+  if (!completed)
+  {
+    // Asked for, so not reported as an error.
+    this->AbortRender = false;
+    this->ErrorMessage = "the render was aborted";
+    return false;
+  }
   if (this->FragmentOutput)
   {
     CopyFragments(fragments, in.FragmentOffsets, in.Fragments);
@@ -585,4 +599,5 @@ void vtkCurvilinearRayCaster::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BlendMode: " << this->BlendMode << "\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
   os << indent << "FragmentOutput: " << this->FragmentOutput << "\n";
+  os << indent << "AbortRender: " << this->AbortRender << "\n";
 }

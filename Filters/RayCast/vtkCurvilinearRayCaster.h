@@ -222,6 +222,18 @@ public:
   bool CompositeFragments(const std::vector<vtkIdTypeArray*>& offsets,
     const std::vector<vtkDoubleArray*>& fragments);
 
+  ///@{
+  /**
+   * Set during a render (from a vtkCommand::ProgressEvent observer: the caster reports
+   * the fraction done, as a double*, about twenty times per frame) to stop it; Render()
+   * then returns false with the message "the render was aborted". Cleared when a render
+   * starts.
+   */
+  vtkSetMacro(AbortRender, bool);
+  vtkGetMacro(AbortRender, bool);
+  vtkBooleanMacro(AbortRender, bool);
+  ///@}
+
   /**
    * Renders a frame. Returns false, with an error naming the problem (see
    * GetErrorMessage()), when the grid, the array or the settings cannot be rendered. The
@@ -283,6 +295,7 @@ protected:
   int BlendMode = COMPOSITE_BLEND;
   bool EmptySpaceSkipping = true;
   bool FragmentOutput = false;
+  bool AbortRender = false;
 
 private:
   vtkCurvilinearRayCaster(const vtkCurvilinearRayCaster&) = delete;

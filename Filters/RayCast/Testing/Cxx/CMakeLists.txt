@@ -8,5 +8,6 @@ vtk_add_test_cxx(vtkCurvilinearVolumeRayCastCxxTests tests
   TestCurvilinearConvergence.cxx
   TestCurvilinearErrors.cxx
   TestCurvilinearLinearField.cxx
+  TestCurvilinearProgress.cxx
   TestCurvilinearSlab.cxx)
 vtk_test_cxx_executable(vtkCurvilinearVolumeRayCastCxxTests tests)
