@@ -195,7 +195,11 @@ std::string PreparedGrid::Prepare(
   {
     return scalarError;
   }
-  this->FindHiddenCells(grid);
+  const std::string ghostError = this->FindHiddenCells(grid);
+  if (!ghostError.empty())
+  {
+    return ghostError;
+  }
   WithGridView(*this, this->LocalOrigin, [this](const auto& view) {
     this->Boundary.Build(view);
     this->BrickSet.BuildGeometry(view);
@@ -302,7 +306,7 @@ std::string PreparedGrid::SelectScalars(vtkStructuredGrid* grid, const ArraySele
 }
 
 //------------------------------------------------------------------------------
-void PreparedGrid::FindHiddenCells(vtkStructuredGrid* grid)
+std::string PreparedGrid::FindHiddenCells(vtkStructuredGrid* grid)
 {
   // Blanked: HIDDENCELL, HIDDENPOINT on a corner, or DUPLICATECELL (owned and rendered by
   // another piece).
@@ -311,11 +315,21 @@ void PreparedGrid::FindHiddenCells(vtkStructuredGrid* grid)
   vtkUnsignedCharArray* pointGhosts = grid->GetPointGhostArray();
   const unsigned char cellMask = vtkDataSetAttributes::HIDDENCELL | vtkDataSetAttributes::DUPLICATECELL;
   const unsigned char pointMask = vtkDataSetAttributes::HIDDENPOINT;
+  const long long cells = this->Index.NumberOfCells();
+  for (auto ghosts : { std::make_pair(cellGhosts, cells), std::make_pair(pointGhosts, this->Index.NumberOfPoints()) })
+  {
+    if (ghosts.first && (ghosts.first->GetNumberOfTuples() != ghosts.second || ghosts.first->GetNumberOfComponents() != 1))
+    {
+      return std::string("the ") + (ghosts.first == cellGhosts ? "cell" : "point") + " array '" +
+        vtkDataSetAttributes::GhostArrayName() + "' has " + std::to_string(ghosts.first->GetNumberOfValues()) +
+        " values but the grid has " + std::to_string(ghosts.second) + " " +
+        (ghosts.first == cellGhosts ? "cells" : "points");
+    }
+  }
   if (!cellGhosts && !pointGhosts)
   {
-    return;
+    return std::string();
   }
-  const long long cells = this->Index.NumberOfCells();
   std::vector<std::uint64_t> bits(static_cast<std::size_t>((cells + 63) / 64), 0);
   bool any = false;
   for (long long id = 0; id < cells; ++id)
@@ -342,6 +356,7 @@ void PreparedGrid::FindHiddenCells(vtkStructuredGrid* grid)
   {
     this->HiddenCells.swap(bits);
   }
+  return std::string();
 }
 
 //------------------------------------------------------------------------------

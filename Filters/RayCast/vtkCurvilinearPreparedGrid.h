@@ -78,7 +78,7 @@ public:
 
 private:
   std::string SelectScalars(vtkStructuredGrid* grid, const ArraySelection& selection);
-  void FindHiddenCells(vtkStructuredGrid* grid);
+  std::string FindHiddenCells(vtkStructuredGrid* grid);
 
   vtkStructuredGrid* Grid = nullptr;
   vtkMTimeType GridTime = 0;

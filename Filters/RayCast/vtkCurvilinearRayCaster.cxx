@@ -468,6 +468,15 @@ bool vtkCurvilinearRayCaster::Render()
       // Range 1 finds the nearest point only if it moves by at most one index per step.
       step = std::min(step, 0.5 * block->SmallestEdge());
     }
+    // A step absurdly small for the grid would never finish: refuse it by name.
+    constexpr double MostSamplesAcross = 1e6;
+    if (!(step * MostSamplesAcross >= block->Diagonal()))
+    {
+      return this->Fail("sample distance " + std::to_string(step) +
+        " is too small for this grid: more than a million samples across its diagonal of " +
+        std::to_string(block->Diagonal()) + " (the smallest accepted is " +
+        std::to_string(block->Diagonal() / MostSamplesAcross) + ")");
+    }
     in.EffectiveStep = std::min(in.EffectiveStep, step);
     frame.Settings.Step = step;
     frame.Settings.UnitDistance = unitDistance;

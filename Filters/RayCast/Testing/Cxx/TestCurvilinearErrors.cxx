@@ -5,6 +5,8 @@
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataObject.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkUnsignedCharArray.h"
 
 using namespace curvilinear_test;
 
@@ -88,6 +90,18 @@ int TestCurvilinearErrors(int, char*[])
   caster->SetRayEndDistances(depths);
   ok &= Fails(caster, "ray end distances have 3 values");
   caster->SetRayEndDistances(nullptr);
+  caster->SetSampleDistance(1e-7);
+  ok &= Fails(caster, "sample distance 0.000000 is too small for this grid");
+  caster->SetSampleDistance(0.0);
+  vtkNew<vtkUnsignedCharArray> ghosts;
+  ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  ghosts->SetNumberOfValues(5);
+  ghosts->Fill(0);
+  auto ghosted = Box(4, 4, 4);
+  ghosted->GetCellData()->AddArray(ghosts);
+  caster->SetInputData(ghosted);
+  ok &= Fails(caster, "the cell array 'vtkGhostType' has 5 values but the grid has 27 cells");
+  caster->SetInputData(grid);
   ok &= Expect(caster->Render(), "the caster recovers after errors");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
