@@ -63,6 +63,17 @@ file(WRITE "${CMAKE_BINARY_DIR}/python/curvilinear_volume/__init__.py"
 add_subdirectory(Apps)
 add_subdirectory(Data)
 
+# The ParaView plugin (Plugin/), built into lib/paraview-5.11/plugins/CurvilinearVolumePlugin.
+paraview_plugin_scan(
+  PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+  PROVIDES_PLUGINS  curvilinear_plugins
+  ENABLE_BY_DEFAULT ON
+  HIDE_PLUGINS_FROM_CACHE ON)
+paraview_plugin_build(
+  PLUGINS              ${curvilinear_plugins}
+  LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
+  PLUGINS_FILE_NAME    "curvilinear_volume.plugins.xml")
+
 if (BUILD_TESTING)
   add_subdirectory(Testing)
   ExternalData_add_target(CurvilinearVolume-data)

@@ -23,3 +23,4 @@ curvilinear_add_python_test(Python.Wrapping test_python_wrapping.py)
 
 add_subdirectory(Reference)
 add_subdirectory(HardGrids)
+add_subdirectory(ParaView)

@@ -5,4 +5,6 @@ set(classes
   vtkCurvilinearVolumeMapper)
 
 vtk_module_add_module(CurvilinearVolume::Rendering
-  CLASSES ${classes})
+  CLASSES ${classes}
+  SOURCES vtkCurvilinearVolumeMapperSupport.cxx
+  PRIVATE_HEADERS vtkCurvilinearVolumeMapperSupport.h)

@@ -7,23 +7,25 @@
 #include "vtkCurvilinearVolumeMapper.h"
 
 #include "vtkCurvilinearRayCaster.h"
+#include "vtkCurvilinearVolumeMapperSupport.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
-#include "vtkCellData.h"
 #include "vtkCommand.h"
-#include "vtkDataArray.h"
+#include "vtkCommunicator.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkRayCastImageDisplayHelper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -40,71 +42,21 @@
 
 namespace
 {
+using namespace vtkCurvilinearVolumeMapperSupport;
+
 /// Depth (0 = near plane, 1 = far plane) at which the image quad is drawn. The rays
 /// already end at the opaque geometry, so the quad must pass the depth test everywhere:
 /// it goes just behind the near plane.
 constexpr float QuadDepth = 1.0e-6f;
 
-/// Row-major 4x4 product c = a b.
-void Multiply(const double a[16], const double b[16], double c[16])
+/// What process 0 tells the others at the start of a parallel frame.
+enum FrameHeader
 {
-  vtkMatrix4x4::Multiply4x4(a, b, c);
-}
-
-/// Applies a row-major 4x4 matrix to (x, y, z, w).
-void Apply(const double m[16], const double in[4], double out[4])
-{
-  for (int r = 0; r < 4; ++r)
-  {
-    out[r] = m[4 * r] * in[0] + m[4 * r + 1] * in[1] + m[4 * r + 2] * in[2] + m[4 * r + 3] * in[3];
-  }
-}
-
-/**
- * If the affine matrix m is a similarity (rotation, uniform scale, translation; no
- * reflection, no projective row), returns true with its scale factor.
- */
-bool IsSimilarity(const double m[16], double& scale)
-{
-  const double tolerance = 1e-6;
-  if (std::fabs(m[12]) > 1e-12 || std::fabs(m[13]) > 1e-12 || std::fabs(m[14]) > 1e-12 ||
-    std::fabs(m[15] - 1.0) > 1e-12)
-  {
-    return false;
-  }
-  const double a[3][3] = { { m[0], m[1], m[2] }, { m[4], m[5], m[6] }, { m[8], m[9], m[10] } };
-  const double det = vtkMath::Determinant3x3(a);
-  if (!(det > 0.0))
-  {
-    return false;
-  }
-  scale = std::cbrt(det);
-  const double s2 = scale * scale;
-  // Columns must be orthogonal with equal lengths: A^T A = s^2 I.
-  for (int i = 0; i < 3; ++i)
-  {
-    for (int j = 0; j < 3; ++j)
-    {
-      const double dot = a[0][i] * a[0][j] + a[1][i] * a[1][j] + a[2][i] * a[2][j];
-      if (std::fabs(dot - (i == j ? s2 : 0.0)) > tolerance * s2)
-      {
-        return false;
-      }
-    }
-  }
-  return true;
-}
-
-void Normalize3(double v[3])
-{
-  const double n = vtkMath::Norm(v);
-  if (n > 0.0)
-  {
-    v[0] /= n;
-    v[1] /= n;
-    v[2] /= n;
-  }
-}
+  HeaderImageWidth = 0,
+  HeaderImageHeight,
+  HeaderImageSampleDistance,
+  HeaderSize
+};
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -128,16 +80,24 @@ struct vtkCurvilinearVolumeMapper::Internals
   vtkMTimeType ScaledSourceTime = 0;
   double ScaledFactor = 0.0;
 
-  // World-space copy of the grid, for volume matrices that are not similarities.
-  vtkSmartPointer<vtkStructuredGrid> WorldGrid;
-  vtkStructuredGrid* WorldGridSource = nullptr;
+  // World-space copy of the input, for volume matrices that are not similarities.
+  vtkSmartPointer<vtkDataObject> WorldGrid;
+  vtkDataObject* WorldGridSource = nullptr;
   vtkMTimeType WorldGridSourceTime = 0;
   double WorldGridMatrix[16] = { 0.0 };
 
   // Per-ray end distances and the buffers they are made from.
   vtkNew<vtkFloatArray> RayEnd;
   std::vector<float> RayEndScratch;
+  std::vector<float> RayEndLocal;
   std::vector<float> Depth;
+
+  // Parallel frames: this process's (empty) fragments when it renders nothing, and on
+  // process 0 the fragments gathered from every process.
+  vtkNew<vtkIdTypeArray> NoOffsets;
+  vtkNew<vtkDoubleArray> NoFragments;
+  std::vector<vtkIdType> GatheredOffsets;
+  std::vector<double> GatheredFragments;
 
   // The image handed to the display helper: 16-bit premultiplied RGBA, power-of-two rows.
   std::vector<unsigned short> Texture;
@@ -178,21 +138,29 @@ vtkCurvilinearVolumeMapper::vtkCurvilinearVolumeMapper()
   this->Internal->Helper =
     vtkSmartPointer<vtkRayCastImageDisplayHelper>::Take(vtkRayCastImageDisplayHelper::New());
   this->Internal->RayEnd->SetName("RayEndDistances");
+  this->Internal->NoFragments->SetNumberOfComponents(6);
+  vtkMath::UninitializeBounds(this->WholeBounds);
 }
 
 //------------------------------------------------------------------------------
-vtkCurvilinearVolumeMapper::~vtkCurvilinearVolumeMapper() = default;
-
-//------------------------------------------------------------------------------
-void vtkCurvilinearVolumeMapper::SetInputData(vtkStructuredGrid* grid)
+vtkCurvilinearVolumeMapper::~vtkCurvilinearVolumeMapper()
 {
-  this->SetInputDataInternal(0, grid);
+  this->SetController(nullptr);
 }
 
 //------------------------------------------------------------------------------
-vtkStructuredGrid* vtkCurvilinearVolumeMapper::GetInput()
+vtkCxxSetObjectMacro(vtkCurvilinearVolumeMapper, Controller, vtkMultiProcessController);
+
+//------------------------------------------------------------------------------
+void vtkCurvilinearVolumeMapper::SetInputData(vtkDataObject* input)
 {
-  return vtkStructuredGrid::SafeDownCast(this->GetDataObjectInput());
+  this->SetInputDataInternal(0, input);
+}
+
+//------------------------------------------------------------------------------
+vtkDataObject* vtkCurvilinearVolumeMapper::GetInput()
+{
+  return this->GetDataObjectInput();
 }
 
 //------------------------------------------------------------------------------
@@ -205,6 +173,7 @@ vtkCurvilinearRayCaster* vtkCurvilinearVolumeMapper::GetRayCaster()
 int vtkCurvilinearVolumeMapper::FillInputPortInformation(int vtkNotUsed(port), vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkStructuredGrid");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
   // Optional, so that a volume without input gets one "no input" message from Render()
   // instead of a pipeline error every frame.
   info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
@@ -214,18 +183,29 @@ int vtkCurvilinearVolumeMapper::FillInputPortInformation(int vtkNotUsed(port), v
 //------------------------------------------------------------------------------
 double* vtkCurvilinearVolumeMapper::GetBounds()
 {
-  vtkStructuredGrid* grid = this->GetInput();
-  if (!grid)
+  if (vtkMath::AreBoundsInitialized(this->WholeBounds))
   {
-    vtkMath::UninitializeBounds(this->Bounds);
+    std::copy(this->WholeBounds, this->WholeBounds + 6, this->Bounds);
+    return this->Bounds;
+  }
+  vtkMath::UninitializeBounds(this->Bounds);
+  if (!this->GetInput())
+  {
     return this->Bounds;
   }
   if (this->GetNumberOfInputConnections(0) > 0)
   {
     this->Update();
-    grid = this->GetInput();
   }
-  grid->GetBounds(this->Bounds);
+  vtkDataObject* input = this->GetInput();
+  if (auto* grid = vtkStructuredGrid::SafeDownCast(input))
+  {
+    grid->GetBounds(this->Bounds);
+  }
+  else if (auto* composite = vtkCompositeDataSet::SafeDownCast(input))
+  {
+    composite->GetBounds(this->Bounds);
+  }
   return this->Bounds;
 }
 
@@ -258,19 +238,25 @@ void vtkCurvilinearVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
+  // In a parallel frame every process goes through every communication step below,
+  // whatever it holds; one that cannot render contributes no fragments.
+  vtkMultiProcessController* controller =
+    this->Controller && this->Controller->GetNumberOfProcesses() > 1 ? this->Controller : nullptr;
+  const bool displays = !controller || controller->GetLocalProcessId() == 0;
 
   // Bring the input up to date (the whole extent: the caster needs the whole grid).
   if (this->GetNumberOfInputConnections(0) > 0)
   {
     this->GetInputAlgorithm()->UpdateWholeExtent();
   }
-  vtkStructuredGrid* input = this->GetInput();
-  if (!input)
+  vtkDataObject* input = this->GetInput();
+  if (!input && !controller)
   {
-    this->ReportError("no input: set a vtkStructuredGrid with SetInputData or SetInputConnection");
+    this->ReportError("no input: set a vtkStructuredGrid or a composite dataset of them with "
+                      "SetInputData or SetInputConnection");
     return;
   }
-  if (!in.Helper)
+  if (!in.Helper && displays)
   {
     in.Helper =
       vtkSmartPointer<vtkRayCastImageDisplayHelper>::Take(vtkRayCastImageDisplayHelper::New());
@@ -278,93 +264,92 @@ void vtkCurvilinearVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     {
       this->ReportError("no vtkRayCastImageDisplayHelper implementation: the application must "
                         "initialise VTK::RenderingVolumeOpenGL2 (vtk_module_autoinit)");
-      return;
+      if (!controller)
+      {
+        return;
+      }
     }
   }
 
-  // The array, selected as VTK's volume mappers do, handed to the caster by name.
-  int cellFlag = 0;
-  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
-    input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
-  if (!scalars || cellFlag == 2)
+  // The array, selected as VTK's volume mappers do (on the first grid with points),
+  // handed to the caster by name. A process holding no grid renders nothing.
+  vtkStructuredGrid* probe = FirstGrid(input);
+  bool castRays = probe != nullptr;
+  std::string arrayName;
+  bool cellData = false;
+  if (!probe && !controller)
   {
-    std::string message;
-    if (cellFlag == 2)
-    {
-      message = "the selected array is field data, which has no place in space to render";
-    }
-    else if (this->ScalarMode == VTK_SCALAR_MODE_USE_POINT_FIELD_DATA ||
-      this->ScalarMode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA)
-    {
-      const bool byName = this->ArrayAccessMode == VTK_GET_ARRAY_BY_NAME;
-      message = std::string("the grid has no ") +
-        (this->ScalarMode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA ? "cell" : "point") +
-        " array " +
-        (byName ? std::string("named '") + (this->ArrayName ? this->ArrayName : "") + "'"
-                : "number " + std::to_string(this->ArrayId));
-    }
-    else
-    {
-      message = std::string("the grid has no active ") +
-        (this->ScalarMode == VTK_SCALAR_MODE_USE_CELL_DATA
-            ? "cell"
-            : (this->ScalarMode == VTK_SCALAR_MODE_USE_POINT_DATA ? "point" : "point or cell")) +
-        " scalars; select an array with SelectScalarArray and ScalarModeToUsePointFieldData "
-        "or ScalarModeToUseCellFieldData";
-    }
-    this->ReportError(message);
+    this->ReportError("the input holds no structured grid with points");
     return;
   }
-  vtkDataSetAttributes* attributes = cellFlag
-    ? static_cast<vtkDataSetAttributes*>(input->GetCellData())
-    : static_cast<vtkDataSetAttributes*>(input->GetPointData());
-  std::string arrayName = scalars->GetName() ? scalars->GetName() : "";
-  if (arrayName.empty() || attributes->GetArray(arrayName.c_str()) != scalars)
+  if (probe)
   {
-    if (attributes->GetScalars() != scalars)
+    const std::string message = SelectArray(probe,
+      { this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName }, arrayName,
+      cellData);
+    if (!message.empty())
     {
-      this->ReportError("the selected array cannot be found by name (it is unnamed, or another "
-                        "array has the same name); name it uniquely or make it the active "
-                        "scalars");
-      return;
+      this->ReportError(message);
+      if (!controller)
+      {
+        return;
+      }
+      castRays = false;
     }
-    arrayName.clear(); // the caster takes the active scalars
   }
 
   in.Timer->StartTimer();
 
-  // Image sample distance: full resolution for still renders, from the last frame's time
-  // against the allocated time for interactive ones.
-  float imageSampleDistance = this->ImageSampleDistance;
-  const double allocated = vol->GetAllocatedRenderTime();
-  if (this->AutoAdjustSampleDistances && allocated < 1.0)
+  // Image size. Image sample distance: full resolution for still renders, from the last
+  // frame's time against the time allowed for interactive ones. Process 0 decides for all.
+  double header[HeaderSize] = { 0.0, 0.0, 1.0 };
+  if (displays)
   {
-    const Internals::FrameRecord* record = in.FindFrame(ren, vol);
-    if (record && record->Seconds > 0.0)
+    float imageSampleDistance = this->ImageSampleDistance;
+    const double allocated = vol->GetAllocatedRenderTime();
+    if (this->AutoAdjustSampleDistances && allocated < 1.0)
     {
-      imageSampleDistance = static_cast<float>(record->ImageSampleDistance *
-        std::sqrt(record->Seconds / std::max(allocated, 1e-6)));
+      const double budget =
+        this->InteractiveUpdateRate > 0.0 ? 1.0 / this->InteractiveUpdateRate : allocated;
+      const Internals::FrameRecord* record = in.FindFrame(ren, vol);
+      if (record && record->Seconds > 0.0)
+      {
+        imageSampleDistance = static_cast<float>(record->ImageSampleDistance *
+          std::sqrt(record->Seconds / std::max(budget, 1e-6)));
+      }
+      else
+      {
+        // No timing yet: start halfway, as vtkFixedPointVolumeRayCastMapper does.
+        imageSampleDistance = 0.5f * this->MaximumImageSampleDistance;
+      }
+      imageSampleDistance = std::min(this->MaximumImageSampleDistance,
+        std::max(this->MinimumImageSampleDistance, imageSampleDistance));
     }
-    else
+    int width, height, originX, originY;
+    ren->GetTiledSizeAndOrigin(&width, &height, &originX, &originY);
+    if (width >= 1 && height >= 1)
     {
-      // No timing yet: start halfway, as vtkFixedPointVolumeRayCastMapper does.
-      imageSampleDistance = 0.5f * this->MaximumImageSampleDistance;
+      header[HeaderImageWidth] = std::max(1, static_cast<int>(width / imageSampleDistance));
+      header[HeaderImageHeight] = std::max(1, static_cast<int>(height / imageSampleDistance));
     }
-    imageSampleDistance = std::min(this->MaximumImageSampleDistance,
-      std::max(this->MinimumImageSampleDistance, imageSampleDistance));
+    header[HeaderImageSampleDistance] = imageSampleDistance;
   }
-
+  if (controller)
+  {
+    controller->Broadcast(header, HeaderSize, 0);
+  }
+  const int nx = static_cast<int>(header[HeaderImageWidth]);
+  const int ny = static_cast<int>(header[HeaderImageHeight]);
+  const float imageSampleDistance = static_cast<float>(header[HeaderImageSampleDistance]);
   int width, height, originX, originY;
   ren->GetTiledSizeAndOrigin(&width, &height, &originX, &originY);
-  if (width < 1 || height < 1)
+  if (nx < 1 || ny < 1 || width < 1 || height < 1)
   {
     in.Timer->StopTimer();
     return;
   }
-  const int nx = std::max(1, static_cast<int>(width / imageSampleDistance));
-  const int ny = std::max(1, static_cast<int>(height / imageSampleDistance));
 
-  // Coordinates. The caster renders grid G; C maps G's coordinates to eye coordinates and
+  // Coordinates. The caster renders data G; C maps G's coordinates to eye coordinates and
   // must be a similarity (scale Scale), so that a VTK-style camera in G's coordinates casts
   // the same rays. Normally G is the input and C = ModelView * VolumeMatrix; if that is not
   // a similarity, G is a world-space copy of the input and C = ModelView.
@@ -374,38 +359,34 @@ void vtkCurvilinearVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkMatrix4x4::DeepCopy(volumeMatrix, vol->GetMatrix());
   Multiply(modelView, volumeMatrix, gridToEye);
   double scale = 1.0;
-  vtkStructuredGrid* grid = input;
+  vtkDataObject* grid = input;
   if (!IsSimilarity(gridToEye, scale))
   {
     if (!IsSimilarity(modelView, scale))
     {
-      in.Timer->StopTimer();
       this->ReportError("the camera's model-view matrix has non-uniform scaling or shear, which "
                         "this mapper cannot render");
-      return;
-    }
-    if (in.WorldGridSource != input || in.WorldGridSourceTime != input->GetMTime() ||
-      std::memcmp(in.WorldGridMatrix, volumeMatrix, sizeof(volumeMatrix)) != 0 || !in.WorldGrid)
-    {
-      in.WorldGrid = vtkSmartPointer<vtkStructuredGrid>::New();
-      in.WorldGrid->ShallowCopy(input);
-      vtkNew<vtkPoints> points;
-      points->SetDataTypeToDouble();
-      const vtkIdType n = input->GetNumberOfPoints();
-      points->SetNumberOfPoints(n);
-      for (vtkIdType p = 0; p < n; ++p)
+      if (!controller)
       {
-        double x[4] = { 0.0, 0.0, 0.0, 1.0 }, y[4];
-        input->GetPoint(p, x);
-        Apply(volumeMatrix, x, y);
-        points->SetPoint(p, y[0] / y[3], y[1] / y[3], y[2] / y[3]);
+        in.Timer->StopTimer();
+        return;
       }
-      in.WorldGrid->SetPoints(points);
-      in.WorldGridSource = input;
-      in.WorldGridSourceTime = input->GetMTime();
-      std::memcpy(in.WorldGridMatrix, volumeMatrix, sizeof(volumeMatrix));
+      castRays = false;
+      scale = 1.0;
     }
-    grid = in.WorldGrid;
+    else if (castRays)
+    {
+      if (in.WorldGridSource != input || in.WorldGridSourceTime != input->GetMTime() ||
+        std::memcmp(in.WorldGridMatrix, volumeMatrix, sizeof(volumeMatrix)) != 0 ||
+        !in.WorldGrid)
+      {
+        in.WorldGrid = TransformedCopy(input, volumeMatrix);
+        in.WorldGridSource = input;
+        in.WorldGridSourceTime = input->GetMTime();
+        std::memcpy(in.WorldGridMatrix, volumeMatrix, sizeof(volumeMatrix));
+      }
+      grid = in.WorldGrid;
+    }
     std::copy(modelView, modelView + 16, gridToEye);
   }
   else
@@ -445,56 +426,7 @@ void vtkCurvilinearVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
 
   // Lights in grid coordinates (headlights follow the camera in the caster).
-  {
-    vtkLightCollection* lights = ren->GetLights();
-    std::vector<vtkLight*> sources;
-    lights->InitTraversal();
-    while (vtkLight* light = lights->GetNextItem())
-    {
-      sources.push_back(light);
-    }
-    if (sources.size() != in.LightCopies.size())
-    {
-      in.Lights->RemoveAllItems();
-      in.LightCopies.clear();
-      for (std::size_t l = 0; l < sources.size(); ++l)
-      {
-        in.LightCopies.push_back(vtkSmartPointer<vtkLight>::New());
-        in.Lights->AddItem(in.LightCopies.back());
-      }
-    }
-    for (std::size_t l = 0; l < sources.size(); ++l)
-    {
-      vtkLight* source = sources[l];
-      vtkLight* copy = in.LightCopies[l];
-      copy->SetSwitch(source->GetSwitch());
-      copy->SetIntensity(source->GetIntensity());
-      copy->SetAmbientColor(source->GetAmbientColor());
-      copy->SetDiffuseColor(source->GetDiffuseColor());
-      copy->SetSpecularColor(source->GetSpecularColor());
-      copy->SetPositional(source->GetPositional());
-      copy->SetConeAngle(source->GetConeAngle());
-      copy->SetExponent(source->GetExponent());
-      copy->SetAttenuationValues(source->GetAttenuationValues());
-      if (source->LightTypeIsHeadlight())
-      {
-        copy->SetLightTypeToHeadlight();
-        copy->SetPosition(in.Camera->GetPosition());
-        copy->SetFocalPoint(in.Camera->GetFocalPoint());
-      }
-      else
-      {
-        copy->SetLightTypeToSceneLight();
-        double p[4] = { 0.0, 0.0, 0.0, 1.0 }, f[4] = { 0.0, 0.0, 0.0, 1.0 }, q[4], g[4];
-        source->GetTransformedPosition(p);
-        source->GetTransformedFocalPoint(f);
-        Apply(worldToGrid, p, q);
-        Apply(worldToGrid, f, g);
-        copy->SetPosition(q[0] / q[3], q[1] / q[3], q[2] / q[3]);
-        copy->SetFocalPoint(g[0] / g[3], g[1] / g[3], g[2] / g[3]);
-      }
-    }
-  }
+  CopyLights(ren->GetLights(), worldToGrid, in.Camera, in.Lights, in.LightCopies);
 
   // Volume property; optical distances are in world units, so a scaled volume needs its
   // unit distance in grid units.
@@ -518,39 +450,23 @@ void vtkCurvilinearVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
 
   // Ray ends from the depth buffer of what was rendered before (the far plane if nothing
-  // was): ray (i, j) passes through normalised (X, Y); unprojecting (X, Y, depth)
-  // gives the surface point in eye coordinates, whose distance from the eye (perspective)
-  // or from the image plane (parallel) is where the ray must stop.
+  // was). In a parallel frame every ray ends at the nearest opaque surface of any process.
   {
-    const std::size_t pixels = static_cast<std::size_t>(width) * height;
     bool haveDepth = false;
     if (ren->GetNumberOfPropsRendered() > 0)
     {
-      in.Depth.resize(pixels);
+      in.Depth.resize(static_cast<std::size_t>(width) * height);
       haveDepth = ren->GetRenderWindow()->GetZbufferData(originX, originY,
                     originX + width - 1, originY + height - 1, in.Depth.data()) == VTK_OK;
     }
-    double projection[16], inverseProjection[16];
-    vtkMatrix4x4::DeepCopy(projection, camera->GetProjectionTransformMatrix(aspect, -1.0, 1.0));
-    vtkMatrix4x4::Invert(projection, inverseProjection);
-    const bool parallel = camera->GetParallelProjection() != 0;
-    in.RayEndScratch.resize(static_cast<std::size_t>(nx) * ny);
-    for (int j = 0; j < ny; ++j)
+    std::vector<float>& ends = controller ? in.RayEndLocal : in.RayEndScratch;
+    RayEndsFromDepth(
+      haveDepth ? in.Depth.data() : nullptr, width, height, nx, ny, camera, aspect, scale, ends);
+    if (controller)
     {
-      const double y = -1.0 + (2.0 * j + 1.0) / ny;
-      const int py = std::min(height - 1, static_cast<int>(0.5 * (y + 1.0) * height));
-      for (int i = 0; i < nx; ++i)
-      {
-        const double x = -1.0 + (2.0 * i + 1.0) / nx;
-        const int px = std::min(width - 1, static_cast<int>(0.5 * (x + 1.0) * width));
-        const double z = haveDepth ? in.Depth[static_cast<std::size_t>(py) * width + px] : 1.0;
-        const double ndc[4] = { x, y, 2.0 * z - 1.0, 1.0 };
-        double eye[4];
-        Apply(inverseProjection, ndc, eye);
-        const double ex = eye[0] / eye[3], ey = eye[1] / eye[3], ez = eye[2] / eye[3];
-        const double t = parallel ? -ez : std::sqrt(ex * ex + ey * ey + ez * ez);
-        in.RayEndScratch[static_cast<std::size_t>(j) * nx + i] = static_cast<float>(t / scale);
-      }
+      in.RayEndScratch.resize(ends.size());
+      controller->AllReduce(ends.data(), in.RayEndScratch.data(),
+        static_cast<vtkIdType>(ends.size()), vtkCommunicator::MIN_OP);
     }
     vtkFloatArray* rayEnd = in.RayEnd;
     if (rayEnd->GetNumberOfValues() != static_cast<vtkIdType>(in.RayEndScratch.size()) ||
@@ -568,7 +484,7 @@ void vtkCurvilinearVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   caster->SetInputData(grid);
   caster->SetArrayName(arrayName.c_str());
   caster->SetArrayAssociation(
-    cellFlag ? vtkDataObject::FIELD_ASSOCIATION_CELLS : vtkDataObject::FIELD_ASSOCIATION_POINTS);
+    cellData ? vtkDataObject::FIELD_ASSOCIATION_CELLS : vtkDataObject::FIELD_ASSOCIATION_POINTS);
   caster->SetArrayComponent(this->ArrayComponent);
   caster->SetVolumeProperty(property);
   caster->SetCamera(in.Camera);
@@ -580,93 +496,45 @@ void vtkCurvilinearVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   caster->SetEarlyTerminationThreshold(this->EarlyTerminationThreshold);
   caster->SetBlendMode(this->BlendMode);
   caster->SetEmptySpaceSkipping(this->EmptySpaceSkipping);
+  caster->SetFragmentOutput(controller != nullptr);
 
-  if (!caster->Render())
+  if (castRays && !caster->Render())
   {
-    in.Timer->StopTimer();
     this->ReportError(caster->GetErrorMessage());
+    if (!controller)
+    {
+      in.Timer->StopTimer();
+      return;
+    }
+    castRays = false;
+  }
+  bool cached = castRays && caster->GetStatistics().Cached;
+  if (castRays && !controller)
+  {
+    this->LastReportedError.clear();
+  }
+
+  // Parallel: every process's fragments composited on process 0, which alone draws.
+  if (controller && !this->CompositeProcesses(controller, nx, ny, castRays, cached))
+  {
+    in.Timer->StopTimer();
     return;
   }
-  this->LastReportedError.clear();
-  if (ren->GetRenderWindow()->GetAbortRender())
+  if (ren->GetRenderWindow()->GetAbortRender() || !in.Helper)
   {
     in.Timer->StopTimer();
     return;
   }
 
-  // Hand the image over. The display helper stretches its texture so that the centres of
-  // the first and last texels fall on the viewport edges, texel n of N at normalised
-  // position -1 + 2n/(N-1), and filters it linearly. With N = 2n+1 texels for n rays, odd
-  // texel 2i+1 lies exactly at ray i's position -1 + (2i+1)/n: the rays go in the odd
-  // texels, the even ones between them get the mean of their neighbours. At full
-  // resolution every screen pixel centre then falls on a texel centre and shows its own
-  // ray unchanged (a texture of n texels could not be placed that way); at reduced
-  // resolution the screen shows the bilinear interpolation of the rays.
+  // Hand the image over (FillTexture says how rays become texels).
+  FillTexture(caster->GetImage()->GetPointer(0), nx, ny, in.Texture, in.TextureSize);
   const int texture[2] = { 2 * nx + 1, 2 * ny + 1 };
-  int memorySize[2] = { 32, 32 };
-  while (memorySize[0] < texture[0])
-  {
-    memorySize[0] *= 2;
-  }
-  while (memorySize[1] < texture[1])
-  {
-    memorySize[1] *= 2;
-  }
-  if (in.TextureSize[0] != memorySize[0] || in.TextureSize[1] != memorySize[1])
-  {
-    in.Texture.assign(4 * static_cast<std::size_t>(memorySize[0]) * memorySize[1], 0);
-    in.TextureSize[0] = memorySize[0];
-    in.TextureSize[1] = memorySize[1];
-  }
-  const float* rgba = caster->GetImage()->GetPointer(0);
-  const std::size_t rowLength = 4 * static_cast<std::size_t>(memorySize[0]);
-  for (int j = 0; j < ny; ++j)
-  {
-    const float* source = rgba + 4 * static_cast<std::size_t>(j) * nx;
-    unsigned short* row = in.Texture.data() + (2 * static_cast<std::size_t>(j) + 1) * rowLength;
-    for (int i = 0; i < nx; ++i)
-    {
-      for (int c = 0; c < 4; ++c)
-      {
-        const float v = std::min(1.0f, std::max(0.0f, source[4 * i + c]));
-        row[4 * (2 * i + 1) + c] = static_cast<unsigned short>(v * 65535.0f + 0.5f);
-      }
-    }
-    for (int c = 0; c < 4; ++c)
-    {
-      row[c] = row[4 + c];
-      row[4 * (2 * nx) + c] = row[4 * (2 * nx - 1) + c];
-    }
-    for (int i = 1; i < nx; ++i)
-    {
-      for (int c = 0; c < 4; ++c)
-      {
-        row[4 * (2 * i) + c] = static_cast<unsigned short>(
-          (row[4 * (2 * i - 1) + c] + row[4 * (2 * i + 1) + c] + 1) / 2);
-      }
-    }
-  }
-  const std::size_t usedLength = 4 * static_cast<std::size_t>(texture[0]);
-  unsigned short* base = in.Texture.data();
-  std::copy(base + rowLength, base + rowLength + usedLength, base);
-  std::copy(base + (2 * ny - 1) * rowLength, base + (2 * ny - 1) * rowLength + usedLength,
-    base + 2 * ny * rowLength);
-  for (int j = 1; j < ny; ++j)
-  {
-    const unsigned short* below = base + (2 * j - 1) * rowLength;
-    const unsigned short* above = base + (2 * j + 1) * rowLength;
-    unsigned short* row = base + 2 * j * rowLength;
-    for (std::size_t c = 0; c < usedLength; ++c)
-    {
-      row[c] = static_cast<unsigned short>((below[c] + above[c] + 1) / 2);
-    }
-  }
   int viewportSize[2] = { texture[0], texture[1] }, inUseSize[2] = { texture[0], texture[1] },
       imageOrigin[2] = { 0, 0 };
   in.Helper->SetPreMultipliedColors(1);
   in.Helper->SetPixelScale(1.0f);
   in.Helper->RenderTexture(
-    vol, ren, memorySize, viewportSize, inUseSize, imageOrigin, QuadDepth, in.Texture.data());
+    vol, ren, in.TextureSize, viewportSize, inUseSize, imageOrigin, QuadDepth, in.Texture.data());
 
   in.Timer->StopTimer();
   this->TimeToDraw = in.Timer->GetElapsedTime();
@@ -674,7 +542,7 @@ void vtkCurvilinearVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->LastImageSize[0] = nx;
   this->LastImageSize[1] = ny;
   // A frame the caster returned from its cache says nothing about the cost of a frame.
-  if (!caster->GetStatistics().Cached)
+  if (!cached)
   {
     Internals::FrameRecord* record = in.FindFrame(ren, vol);
     if (!record)
@@ -688,6 +556,72 @@ void vtkCurvilinearVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 }
 
 //------------------------------------------------------------------------------
+bool vtkCurvilinearVolumeMapper::CompositeProcesses(
+  vtkMultiProcessController* controller, int nx, int ny, bool castRays, bool& cached)
+{
+  Internals& in = *this->Internal;
+  vtkCurvilinearRayCaster* caster = in.Caster;
+  const bool displays = controller->GetLocalProcessId() == 0;
+  const int processes = controller->GetNumberOfProcesses();
+  const vtkIdType pixels = static_cast<vtkIdType>(nx) * ny;
+  vtkIdTypeArray* offsets = caster->GetFragmentOffsets();
+  vtkDoubleArray* fragments = caster->GetFragments();
+  if (!castRays)
+  {
+    in.NoOffsets->SetNumberOfValues(pixels + 1);
+    in.NoOffsets->FillValue(0);
+    offsets = in.NoOffsets;
+    fragments = in.NoFragments;
+  }
+  const vtkIdType count[2] = { 6 * fragments->GetNumberOfTuples(), cached ? 1 : 0 };
+  std::vector<vtkIdType> counts(displays ? 2 * processes : 0);
+  controller->Gather(count, counts.data(), 2, 0);
+  in.GatheredOffsets.resize(displays ? processes * (pixels + 1) : 0);
+  controller->Gather(offsets->GetPointer(0), in.GatheredOffsets.data(), pixels + 1, 0);
+  std::vector<vtkIdType> lengths(processes, 0), starts(processes, 0);
+  if (displays)
+  {
+    for (int p = 0; p < processes; ++p)
+    {
+      lengths[p] = counts[2 * p];
+      starts[p] = p > 0 ? starts[p - 1] + lengths[p - 1] : 0;
+      cached = cached && counts[2 * p + 1] != 0;
+    }
+    in.GatheredFragments.resize(static_cast<std::size_t>(starts.back() + lengths.back()));
+  }
+  controller->GatherV(fragments->GetPointer(0), in.GatheredFragments.data(), count[0],
+    lengths.data(), starts.data(), 0);
+  if (!displays)
+  {
+    return false;
+  }
+  std::vector<vtkSmartPointer<vtkIdTypeArray>> partOffsets;
+  std::vector<vtkSmartPointer<vtkDoubleArray>> partFragments;
+  std::vector<vtkIdTypeArray*> offsetPointers;
+  std::vector<vtkDoubleArray*> fragmentPointers;
+  for (int p = 0; p < processes; ++p)
+  {
+    partOffsets.push_back(vtkSmartPointer<vtkIdTypeArray>::New());
+    partOffsets.back()->SetArray(in.GatheredOffsets.data() + p * (pixels + 1), pixels + 1, 1);
+    partFragments.push_back(vtkSmartPointer<vtkDoubleArray>::New());
+    partFragments.back()->SetNumberOfComponents(6);
+    partFragments.back()->SetArray(in.GatheredFragments.data() + starts[p], lengths[p], 1);
+    offsetPointers.push_back(partOffsets.back());
+    fragmentPointers.push_back(partFragments.back());
+  }
+  if (!caster->CompositeFragments(offsetPointers, fragmentPointers))
+  {
+    this->ReportError(caster->GetErrorMessage());
+    return false;
+  }
+  if (castRays)
+  {
+    this->LastReportedError.clear();
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void vtkCurvilinearVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -697,6 +631,12 @@ void vtkCurvilinearVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumImageSampleDistance: " << this->MaximumImageSampleDistance << "\n";
   os << indent << "AutoAdjustSampleDistances: " << (this->AutoAdjustSampleDistances ? "On" : "Off")
      << "\n";
+  os << indent << "InteractiveUpdateRate: " << this->InteractiveUpdateRate
+     << (this->InteractiveUpdateRate > 0.0 ? "" : " (the volume's allocated time)") << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
+  os << indent << "WholeBounds: " << this->WholeBounds[0] << " " << this->WholeBounds[1] << " "
+     << this->WholeBounds[2] << " " << this->WholeBounds[3] << " " << this->WholeBounds[4] << " "
+     << this->WholeBounds[5] << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance
      << (this->SampleDistance > 0.0 ? "" : " (automatic)") << "\n";
   os << indent << "LocatorStrategy: " << this->LocatorStrategy << "\n";

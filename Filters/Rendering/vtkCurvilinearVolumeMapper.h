@@ -2,7 +2,8 @@
  * @class   vtkCurvilinearVolumeMapper
  * @brief   Volume mapper for vtkStructuredGrid: direct CPU ray casting, no resampling.
  *
- * vtkCurvilinearVolumeMapper renders a curvilinear (boundary-fitted) vtkStructuredGrid
+ * vtkCurvilinearVolumeMapper renders a curvilinear (boundary-fitted) vtkStructuredGrid,
+ * or a composite dataset of them (multi-block, partitioned: PLOT3D zones, CGNS zones),
  * in a vtkRenderer as a volume, without tetrahedralizing it or resampling it to an image.
  * It is a thin layer over vtkCurvilinearRayCaster, the OpenGL-free core of the project:
  * each frame it hands the caster the renderer's camera, lights and the vtkVolume's
@@ -30,6 +31,11 @@
  *   on, full resolution (ImageSampleDistance) for still renders.
  * - Errors of the caster (bad array, degenerate grid, ...) reported once per distinct
  *   message with vtkErrorMacro; a frame that cannot be rendered draws nothing.
+ * - Parallel rendering (SetController): each process holds some blocks of the dataset and
+ *   renders them as per-ray fragments; the fragments of all processes are gathered on
+ *   process 0, composited there by depth into the image one process holding every block
+ *   would render, and drawn there only. The ray ends are the nearest opaque depth of all
+ *   processes' depth buffers. Blocks may overlap and interleave along rays in any way.
  *
  * Optical distances (SampleDistance, the property's scalar opacity unit distance) are in
  * world units: a vtkVolume scaled by 2 is twice as deep optically, as an equally large
@@ -63,7 +69,8 @@
 #include <string> // for std::string
 
 class vtkCurvilinearRayCaster;
-class vtkStructuredGrid;
+class vtkDataObject;
+class vtkMultiProcessController;
 
 class VTKCURVILINEARVOLUMERENDERING_EXPORT vtkCurvilinearVolumeMapper
   : public vtkAbstractVolumeMapper
@@ -92,11 +99,41 @@ public:
 
   ///@{
   /**
-   * The grid to render. The input port accepts vtkStructuredGrid only, so a pipeline
-   * connection from another kind of data set is refused when the pipeline runs.
+   * The data to render: a vtkStructuredGrid, or a composite dataset (vtkMultiBlockDataSet,
+   * vtkPartitionedDataSet, ...) whose non-empty leaves are vtkStructuredGrid. Blocks are
+   * rendered together: where they interleave along a ray they are composited in depth
+   * order, and blocks sharing a face are each sampled up to it. The input port accepts
+   * these types only, so a pipeline connection from another kind of data is refused when
+   * the pipeline runs.
    */
-  void SetInputData(vtkStructuredGrid* grid);
-  vtkStructuredGrid* GetInput();
+  void SetInputData(vtkDataObject* input);
+  vtkDataObject* GetInput();
+  ///@}
+
+  ///@{
+  /**
+   * The processes that render one dataset together, each holding some of its blocks
+   * (default none: this process renders all of its input). With a controller of more than
+   * one process, Render() communicates with the other processes and must be called on
+   * every one of them for every frame (as in an IceT-composited render, where every
+   * process renders its view of the scene): each renders its blocks as fragments, process
+   * 0 composites all fragments by depth and draws the image, the others draw nothing.
+   * Process 0 also chooses the image sample distance for all. Every process must use the
+   * same camera, window size, volume property and settings.
+   */
+  virtual void SetController(vtkMultiProcessController* controller);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
+  ///@{
+  /**
+   * Bounds to report instead of the input's (default uninitialized, i.e. the input's).
+   * In a parallel render, set them on every process to the bounds of the whole dataset:
+   * the volume is then culled alike on every process, and process 0, which draws the
+   * whole composited image, reports where it draws.
+   */
+  vtkSetVector6Macro(WholeBounds, double);
+  vtkGetVector6Macro(WholeBounds, double);
   ///@}
 
   ///@{
@@ -144,6 +181,17 @@ public:
   vtkSetClampMacro(AutoAdjustSampleDistances, vtkTypeBool, 0, 1);
   vtkGetMacro(AutoAdjustSampleDistances, vtkTypeBool);
   vtkBooleanMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Frame rate an interactive render aims for with AutoAdjustSampleDistances on, in frames
+   * per second: the frame is given 1 / InteractiveUpdateRate seconds instead of the
+   * vtkVolume's allocated render time (default 0: the allocated time). Whether a render
+   * is interactive is still decided by the allocated time (less than one second).
+   */
+  vtkSetClampMacro(InteractiveUpdateRate, double, 0.0, 1000.0);
+  vtkGetMacro(InteractiveUpdateRate, double);
   ///@}
 
   ///@{
@@ -203,7 +251,7 @@ public:
    */
   vtkCurvilinearRayCaster* GetRayCaster();
 
-  /// Bounds of the input grid (the points' bounding box).
+  /// Bounds of the input (the points' bounding box), or WholeBounds when they are set.
   double* GetBounds() VTK_SIZEHINT(6) override;
   void GetBounds(double bounds[6]) override { this->Superclass::GetBounds(bounds); }
 
@@ -228,11 +276,23 @@ protected:
   /// Reports an error unless it is the one reported last (cleared by a good frame).
   void ReportError(const std::string& message);
 
+  /**
+   * Parallel frames: gathers the fragments of every process (none from one that casts no
+   * rays) on process 0 and composites them there into the caster's image; `cached`
+   * becomes whether every process returned its previous frame. Returns whether this
+   * process draws the image: true on process 0 unless compositing failed (reported).
+   */
+  bool CompositeProcesses(
+    vtkMultiProcessController* controller, int nx, int ny, bool castRays, bool& cached);
+
   int ArrayComponent = 0;
   float ImageSampleDistance = 1.0f;
   float MinimumImageSampleDistance = 1.0f;
   float MaximumImageSampleDistance = 10.0f;
   vtkTypeBool AutoAdjustSampleDistances = 1;
+  double InteractiveUpdateRate = 0.0;
+  vtkMultiProcessController* Controller = nullptr;
+  double WholeBounds[6];
   double SampleDistance = 0.0;
   int LocatorStrategy = CELL_WALK;
   double EarlyTerminationThreshold = 0.995;
