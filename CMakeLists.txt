@@ -20,7 +20,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 
 # ParaView's CMake config needs Python's targets before it is found (platform notes).
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
-find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingViews)
+find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingViews Catalyst PythonCatalyst)
 
 include(CTest)
 set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects")
@@ -73,6 +73,7 @@ paraview_plugin_build(
   PLUGINS              ${curvilinear_plugins}
   LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
   PLUGINS_FILE_NAME    "curvilinear_volume.plugins.xml")
+add_subdirectory(InSitu)
 
 if (BUILD_TESTING)
   add_subdirectory(Testing)

@@ -8,6 +8,7 @@ packages=(
   cmake ninja-build g++ python3-dev        # build
   libopenmpi-dev libglew-dev libfreetype-dev  # required by ParaView's CMake config
   python3-numpy                            # test and benchmark scripts
+  gfortran                                 # Fortran binding of the in-situ API
   xvfb xauth                               # headless OpenGL for image tests
 )
 

@@ -1,0 +1,16 @@
+# CurvilinearVolume::InSitu: the Catalyst adaptor, the steering file and the C API.
+set(classes
+  vtkCurvilinearInSituAdaptor
+  vtkCurvilinearSteeringFile)
+
+vtk_module_add_module(CurvilinearVolume::InSitu
+  CLASSES ${classes}
+  SOURCES CurvilinearInSitu.cxx
+  HEADERS CurvilinearInSitu.h)
+
+# The plugin of this build, loaded into Catalyst unless CURVILINEAR_PLUGIN says otherwise
+# (a run-time dependency only: the library does not link it).
+if (TARGET CurvilinearVolumePlugin)
+  vtk_module_definitions(CurvilinearVolume::InSitu
+    PRIVATE "CURVILINEAR_INSITU_DEFAULT_PLUGIN=\"$<TARGET_FILE:CurvilinearVolumePlugin>\"")
+endif ()
