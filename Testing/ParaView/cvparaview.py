@@ -256,13 +256,17 @@ def make_view(scene, size=None):
     if "UseColorPaletteForBackground" in view.ListProperties():
         view.UseColorPaletteForBackground = 0
     view.Background = scene["image"].get("background", [0.0, 0.0, 0.0])
-    camera = scene["camera"]
+    set_camera(view, scene["camera"])
+    return view
+
+
+def set_camera(view, camera):
+    """The view's camera from a scene's (perspective) camera."""
     view.CameraPosition = camera["position"]
     view.CameraFocalPoint = camera["focal_point"]
     view.CameraViewUp = camera["view_up"]
     view.CameraViewAngle = camera.get("view_angle", 30.0)
     view.CameraParallelProjection = 0
-    return view
 
 
 def show_volume(source, view, scene):

@@ -35,12 +35,7 @@ def main():
     chosen = display.ColorArrayName[1]
     # The scene's transfer functions on the array the representation chose by itself.
     cv.show_volume(source, view, scene)
-    camera = scene["camera"]
-    view.CameraPosition = camera["position"]
-    view.CameraFocalPoint = camera["focal_point"]
-    view.CameraViewUp = camera["view_up"]
-    view.CameraViewAngle = camera.get("view_angle", 30.0)
-    view.CameraParallelProjection = 0
+    cv.set_camera(view, scene["camera"])
     simple.Render(view)
     simple.SaveScreenshot(out + ".png", view, ImageResolution=[300, 300])
     with open(out + ".json", "w") as f:
