@@ -79,3 +79,7 @@ if (BUILD_TESTING)
   add_subdirectory(Testing)
   ExternalData_add_target(CurvilinearVolume-data)
 endif ()
+
+# Hardening (Testing/Fuzz/README.md): the CURVILINEAR_SANITIZER option, the fuzz targets
+# (corpus replayers in an ordinary build), the memory-bound and concurrency tests.
+include("${CMAKE_CURRENT_SOURCE_DIR}/CMake/CurvilinearSanitizers.cmake")

@@ -16,8 +16,10 @@
 #include "vtk_nlohmannjson.h"
 #include VTK_NLOHMANN_JSON(json.hpp)
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -89,6 +91,22 @@ double Number(const Json& value, const std::string& path)
   if (!std::isfinite(number))
   {
     throw SceneError("'" + path + "' must be finite");
+  }
+  return number;
+}
+
+/// An integer in [low, high]; any other value (a fraction, a number beyond the range,
+/// one too large for 64 bits) is refused with `rule`, never truncated.
+long long Integer(const Json& value, const std::string& path, long long low, long long high,
+  const std::string& rule)
+{
+  const bool fits = value.is_number_integer() &&
+    (!value.is_number_unsigned() ||
+      value.get<unsigned long long>() <= static_cast<unsigned long long>(high));
+  const long long number = fits ? value.get<long long>() : 0;
+  if (!fits || number < low || number > high)
+  {
+    throw SceneError("'" + path + "' is " + value.dump() + "; " + rule);
   }
   return number;
 }
@@ -229,10 +247,7 @@ bool vtkCurvilinearScene::ReadString(const std::string& text, const std::string&
   {
     CheckKeys(scene, "", { "version", "data", "image", "camera", "transfer_function", "shading", "render" });
     const Json& version = Required(scene, "", "version");
-    if (!version.is_number_integer() || version.get<int>() != 1)
-    {
-      throw SceneError("'version' must be 1");
-    }
+    Integer(version, "version", 1, 1, "it must be 1");
 
     // data
     const Json& data = Required(scene, "", "data");
@@ -256,11 +271,26 @@ bool vtkCurvilinearScene::ReadString(const std::string& text, const std::string&
       this->Plot3DGeometry = Resolve(base, String(Required(*plot3d, "data.plot3d", "xyz"), "data.plot3d.xyz"));
       this->Plot3DSolution = Resolve(base, String(Required(*plot3d, "data.plot3d", "q"), "data.plot3d.q"));
       const Json* function = Optional(*plot3d, "function");
-      if (function && !function->is_number_integer())
+      this->Plot3DFunction = 100;
+      if (function)
       {
-        throw SceneError("'data.plot3d.function' must be an integer (100 density, 110 pressure, ...)");
+        // The function numbers vtkMultiBlockPLOT3DReader computes.
+        static const int known[] = { 100, 110, 111, 112, 113, 120, 130, 140, 144, 153, 163, 170,
+          184, 200, 201, 202, 210, 211, 212 };
+        std::string list;
+        for (const int k : known)
+        {
+          list += (list.empty() ? "" : ", ") + std::to_string(k);
+        }
+        const std::string rule = "it must be one of VTK's PLOT3D function numbers (" + list +
+          "; 100 density, 110 pressure, ...)";
+        const long long number = Integer(*function, "data.plot3d.function", 0, 1000, rule);
+        if (std::find(std::begin(known), std::end(known), number) == std::end(known))
+        {
+          throw SceneError("'data.plot3d.function' is " + function->dump() + "; " + rule);
+        }
+        this->Plot3DFunction = static_cast<int>(number);
       }
-      this->Plot3DFunction = function ? function->get<int>() : 100;
     }
     const Json* array = Optional(data, "array");
     this->ArrayName = array ? String(*array, "data.array") : std::string();
@@ -277,20 +307,15 @@ bool vtkCurvilinearScene::ReadString(const std::string& text, const std::string&
     const Json& image = Required(scene, "", "image");
     CheckKeys(image, "image", { "size", "background" });
     const Json& size = Required(image, "image", "size");
-    if (!size.is_array() || size.size() != 2 || !size[0].is_number_integer() ||
-      !size[1].is_number_integer())
+    if (!size.is_array() || size.size() != 2)
     {
       throw SceneError("'image.size' must be two integers [width, height]");
     }
     for (int a = 0; a < 2; ++a)
     {
-      const long long side = size[a].get<long long>();
-      if (side < 1 || side > MaximumImageSide)
-      {
-        throw SceneError("'image.size' is " + size.dump() + "; each side must be 1 to " +
-          std::to_string(MaximumImageSide) + " pixels");
-      }
-      this->ImageSize[a] = static_cast<int>(side);
+      this->ImageSize[a] = static_cast<int>(Integer(size[a], "image.size[" + std::to_string(a) + "]",
+        1, MaximumImageSide, "each side must be an integer from 1 to " +
+          std::to_string(MaximumImageSide) + " pixels"));
     }
     this->Background[0] = this->Background[1] = this->Background[2] = 0.0;
     if (const Json* background = Optional(image, "background"))

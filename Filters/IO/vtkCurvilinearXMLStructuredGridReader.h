@@ -32,6 +32,10 @@ protected:
   ~vtkCurvilinearXMLStructuredGridReader() override = default;
 
   void CreateXMLParser() override;
+  /// Refuses, with an error and before anything is allocated, a piece VTK would read out
+  /// of bounds or could not hold: Points without 3 components, a piece extent outside
+  /// the whole extent, more points than this process may allocate.
+  int ReadPiece(vtkXMLDataElement* ePiece) override;
 
 private:
   vtkCurvilinearXMLStructuredGridReader(const vtkCurvilinearXMLStructuredGridReader&) = delete;

@@ -180,8 +180,12 @@ void BuildIntervals(std::vector<BoundaryHit>& hits, double tNear, double tFar, d
   std::vector<RayInterval>& intervals)
 {
   intervals.clear();
+  // Hits at a NaN or infinite depth (degenerate patches of non-finite size) cross
+  // nothing: dropped, as a NaN would otherwise never join a run below.
   hits.erase(std::remove_if(hits.begin(), hits.end(),
-               [tNear, tolerance](const BoundaryHit& h) { return h.T < tNear - tolerance; }),
+               [tNear, tolerance](const BoundaryHit& h) {
+                 return !(h.T >= tNear - tolerance) || !std::isfinite(h.T);
+               }),
     hits.end());
   std::sort(hits.begin(), hits.end(), [](const BoundaryHit& x, const BoundaryHit& y) {
     if (x.T != y.T)
@@ -210,7 +214,10 @@ void BuildIntervals(std::vector<BoundaryHit>& hits, double tNear, double tFar, d
   {
     Crossing crossing{ hits[first].T, false, false, -1 };
     std::size_t last = first;
-    for (; last < hits.size() && hits[last].T - hits[first].T <= tolerance; ++last)
+    // The first hit always belongs to its run, so that the scan advances whatever the
+    // tolerance.
+    for (; last < hits.size() && (last == first || hits[last].T - hits[first].T <= tolerance);
+         ++last)
     {
       if (hits[last].Entering)
       {
@@ -235,7 +242,9 @@ void BuildIntervals(std::vector<BoundaryHit>& hits, double tNear, double tFar, d
   long long openedCell = -1;
   auto close = [&](double t) {
     const double t0 = std::max(openedAt, tNear), t1 = std::min(t, tFar);
-    if (t1 > t0)
+    // An interval without a finite end (a broken boundary that is never left) has no
+    // samples to take.
+    if (t1 > t0 && std::isfinite(t1 - t0))
     {
       intervals.push_back({ t0, t1, openedAt >= tNear ? openedCell : -1 });
     }

@@ -2,6 +2,8 @@
 // No OpenGL here.
 #include "vtkCurvilinearPreparedGrid.h"
 
+#include "vtkCurvilinearRayCaster.h"
+
 #include "vtkCellData.h"
 #include "vtkDataObject.h"
 #include "vtkDataSetAttributes.h"
@@ -146,6 +148,29 @@ std::string PreparedGrid::Prepare(
       " points but it has " + std::to_string(points ? points->GetNumberOfPoints() : 0);
   }
   vtkDataArray* coordinates = points->GetData();
+  // What the structures below will take (README's memory formula: 104 B per brick, a bit
+  // per boundary quad and per cell, converted copies of points and values that are
+  // neither float nor double), checked before anything is allocated.
+  const long long bricks = static_cast<long long>((dims[0] + 2) / 4) * ((dims[1] + 2) / 4) *
+    ((dims[2] + 2) / 4);
+  long long bytes =
+    104 * bricks + this->Index.NumberOfCells() / 8 + this->Index.NumberOfPoints() / 4;
+  const bool floatingPoints =
+    vtkFloatArray::FastDownCast(coordinates) || vtkDoubleArray::FastDownCast(coordinates);
+  if (!floatingPoints)
+  {
+    bytes += 24 * this->Index.NumberOfPoints();
+  }
+  const long long limit = vtkCurvilinearRayCaster::GetMemoryLimit();
+  if (bytes > limit)
+  {
+    return "the grid of " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " x " +
+      std::to_string(dims[2]) + " points needs " + vtkCurvilinearRayCaster::FormatBytes(bytes) +
+      " for the ray caster's structures" +
+      (floatingPoints ? "" : " (and a double copy of its points)") + ", more than the " +
+      vtkCurvilinearRayCaster::FormatBytes(limit) +
+      " this process may still allocate (physical memory, or its address-space limit)";
+  }
   this->PointCopy.clear();
   if (auto* f = vtkFloatArray::FastDownCast(coordinates))
   {
@@ -286,6 +311,15 @@ std::string PreparedGrid::SelectScalars(vtkStructuredGrid* grid, const ArraySele
   else
   {
     // Integer and other value types: one converted copy of the selected values.
+    const long long bytes = 8 * expected;
+    if (bytes > vtkCurvilinearRayCaster::GetMemoryLimit())
+    {
+      return std::string("the ") + where + " array '" + (array->GetName() ? array->GetName() : "") +
+        "' is " + array->GetDataTypeAsString() + ", whose double copy needs " +
+        vtkCurvilinearRayCaster::FormatBytes(bytes) + ", more than the " +
+        vtkCurvilinearRayCaster::FormatBytes(vtkCurvilinearRayCaster::GetMemoryLimit()) +
+        " this process may still allocate";
+    }
     this->ScalarCopy.resize(static_cast<std::size_t>(expected));
     for (long long n = 0; n < expected; ++n)
     {

@@ -25,8 +25,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <new>
+#include <string>
+#include <utility>
 #include <vector>
+
+#include <sys/resource.h>
+#include <unistd.h>
 
 using namespace vtkCurvilinear;
 
@@ -312,7 +320,78 @@ std::string vtkCurvilinearRayCaster::UseThreadedBackend()
 }
 
 //------------------------------------------------------------------------------
+long long vtkCurvilinearRayCaster::GetMemoryLimit()
+{
+  long long limit = -1;
+  const long long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGESIZE);
+  if (pages > 0 && pageSize > 0)
+  {
+    limit = pages * pageSize;
+  }
+  // Under a limit, what the process already uses is not available any more.
+  for (const auto& resource :
+    { std::make_pair(RLIMIT_AS, "VmSize:"), std::make_pair(RLIMIT_DATA, "VmData:") })
+  {
+    rlimit current;
+    if (getrlimit(resource.first, &current) == 0 && current.rlim_cur != RLIM_INFINITY)
+    {
+      long long used = 0;
+      std::ifstream status("/proc/self/status");
+      std::string key;
+      long long kib = 0;
+      while (status >> key)
+      {
+        if (key == resource.second && status >> kib)
+        {
+          used = 1024 * kib;
+          break;
+        }
+      }
+      const long long bytes = std::max(0LL, static_cast<long long>(current.rlim_cur) - used);
+      limit = limit < 0 ? bytes : std::min(limit, bytes);
+    }
+  }
+  return limit < 0 ? (1LL << 62) : limit;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkCurvilinearRayCaster::FormatBytes(long long bytes)
+{
+  char text[64];
+  const double mib = bytes / 1048576.0;
+  if (mib >= 10240.0)
+  {
+    std::snprintf(text, sizeof(text), "%.1f GiB", mib / 1024.0);
+  }
+  else
+  {
+    std::snprintf(text, sizeof(text), "%.1f MiB", mib);
+  }
+  return text;
+}
+
+//------------------------------------------------------------------------------
 bool vtkCurvilinearRayCaster::Render()
+{
+  // The sizes are checked before allocating (GetMemoryLimit); this is the last resort for
+  // what no estimate foresaw (the per-frame tile bins, memory taken by others).
+  try
+  {
+    return this->RenderChecked();
+  }
+  catch (const std::bad_alloc&)
+  {
+    this->Internal->FrameKey.clear();
+    this->Internal->Blocks.clear();
+    return this->Fail("out of memory while preparing the grid or rendering the image of " +
+      std::to_string(this->ImageSize[0]) + " x " + std::to_string(this->ImageSize[1]) +
+      " pixels (an allocation failed; this process may still allocate " +
+      FormatBytes(GetMemoryLimit()) + ")");
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkCurvilinearRayCaster::RenderChecked()
 {
   this->ErrorMessage.clear();
   this->AbortRender = false;
@@ -340,6 +419,15 @@ bool vtkCurvilinearRayCaster::Render()
       " is out of range (1 to " + std::to_string(MaximumImageSide) + " pixels per side)");
   }
   const long long pixels = static_cast<long long>(width) * height;
+  // The RGBA float image (and, for fragment output, its per-pixel offsets).
+  const long long imageBytes = pixels * (16 + (this->FragmentOutput ? 8 : 0));
+  if (imageBytes > GetMemoryLimit())
+  {
+    return this->Fail("an image of " + std::to_string(width) + " x " + std::to_string(height) +
+      " pixels needs " + FormatBytes(imageBytes) + ", more than the " +
+      FormatBytes(GetMemoryLimit()) +
+      " this process may still allocate (physical memory, or its address-space limit)");
+  }
   if (in.RayEnd && in.RayEnd->GetNumberOfValues() != pixels)
   {
     return this->Fail("ray end distances have " + std::to_string(in.RayEnd->GetNumberOfValues()) +
@@ -382,15 +470,12 @@ bool vtkCurvilinearRayCaster::Render()
   vtkVolumeProperty* property = in.Property;
   if (in.TransferProperty != property || in.TransferTime != property->GetMTime())
   {
-    if (property->GetColorChannels(0) == 1)
+    const std::string error = in.Transfer.Set(property);
+    if (!error.empty())
     {
-      in.Transfer.SetGray(property->GetGrayTransferFunction(0));
+      in.TransferProperty = nullptr; // checked again next frame
+      return this->Fail(error);
     }
-    else
-    {
-      in.Transfer.SetColor(property->GetRGBTransferFunction(0));
-    }
-    in.Transfer.SetOpacity(property->GetScalarOpacity(0));
     in.TransferProperty = property;
     in.TransferTime = property->GetMTime();
   }
@@ -494,6 +579,11 @@ bool vtkCurvilinearRayCaster::Render()
     tracer->Bin();
   }
   in.Image->SetNumberOfTuples(pixels);
+  if (in.Image->GetNumberOfTuples() != pixels)
+  {
+    return this->Fail("cannot allocate the image of " + std::to_string(width) + " x " +
+      std::to_string(height) + " pixels (" + FormatBytes(16 * pixels) + ")");
+  }
   FragmentImage fragments;
   bool completed;
   auto progress = [this](double fraction) {
@@ -566,14 +656,11 @@ bool vtkCurvilinearRayCaster::CompositeFragments(
   {
     return this->Fail("no volume property (transfer functions)");
   }
-  in.Transfer.SetOpacity(in.Property->GetScalarOpacity(0));
-  if (in.Property->GetColorChannels(0) == 1)
+  const std::string error = in.Transfer.Set(in.Property);
+  in.TransferProperty = nullptr; // the frame's copy is no longer the property's
+  if (!error.empty())
   {
-    in.Transfer.SetGray(in.Property->GetGrayTransferFunction(0));
-  }
-  else
-  {
-    in.Transfer.SetColor(in.Property->GetRGBTransferFunction(0));
+    return this->Fail(error);
   }
   std::vector<const FragmentImage*> pointers;
   for (const FragmentImage& part : parts)

@@ -279,6 +279,18 @@ public:
    */
   static std::string UseThreadedBackend();
 
+  /**
+   * Bytes this process may still allocate: the smaller of the machine's physical memory
+   * (sysconf) and what its address-space and data-segment limits (setrlimit) leave beside
+   * what it already uses (/proc/self/status). Render() refuses,
+   * with an error and before allocating, an image or a grid whose structures would need
+   * more; the grid file readers check the points a file claims against it too.
+   */
+  static long long GetMemoryLimit();
+
+  /// "N MiB" (or GiB) for messages about memory.
+  static std::string FormatBytes(long long bytes);
+
 protected:
   vtkCurvilinearRayCaster();
   ~vtkCurvilinearRayCaster() override;
@@ -302,6 +314,7 @@ private:
   void operator=(const vtkCurvilinearRayCaster&) = delete;
 
   bool Fail(const std::string& message);
+  bool RenderChecked();
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -16,9 +16,11 @@
 
 #include <array>
 #include <cmath>
+#include <string>
 #include <vector>
 
 class vtkColorTransferFunction;
+class vtkVolumeProperty;
 class vtkPiecewiseFunction;
 
 namespace vtkCurvilinear
@@ -50,8 +52,12 @@ public:
     {
       return x == this->X.back() ? this->Y.back() : this->Above;
     }
-    int bucket = static_cast<int>((x - this->X.front()) * this->BucketScale);
-    bucket = bucket < 0 ? 0 : (bucket >= Buckets ? Buckets - 1 : bucket);
+    // Clamped before the conversion: with extreme nodes (a span that overflows to inf, so
+    // a scale of 0) the position can be NaN, whose conversion to int is undefined. Any
+    // bucket is a correct start: the loops below find the segment.
+    const double position = (x - this->X.front()) * this->BucketScale;
+    const int bucket =
+      position >= 0.0 ? (position < Buckets ? static_cast<int>(position) : Buckets - 1) : 0;
     std::size_t segment = this->BucketSegment[bucket];
     while (segment > 0 && x < this->X[segment])
     {
@@ -92,11 +98,16 @@ struct TransferFunction
   PiecewiseLinear<3> Color;
   PiecewiseLinear<1> Opacity;
 
-  /// Copies vtkColorTransferFunction nodes (exactly when they are linear in RGB).
-  void SetColor(vtkColorTransferFunction* color);
-  /// Gray functions give r = g = b.
-  void SetGray(vtkPiecewiseFunction* gray);
-  void SetOpacity(vtkPiecewiseFunction* opacity);
+  /// Copies vtkColorTransferFunction nodes (exactly when they are linear in RGB). Colours
+  /// are clamped to [0, 1]. Returns an error naming the node, copying nothing, unless
+  /// every node's scalar and r, g, b are finite.
+  std::string SetColor(vtkColorTransferFunction* color);
+  /// Gray functions give r = g = b (clamped to [0, 1]; finite nodes, or an error).
+  std::string SetGray(vtkPiecewiseFunction* gray);
+  /// Opacities are clamped to [0, 1]; finite nodes, or an error.
+  std::string SetOpacity(vtkPiecewiseFunction* opacity);
+  /// Colour (or gray) and opacity of the property's component 0; the first error.
+  std::string Set(vtkVolumeProperty* property);
 };
 
 } // namespace vtkCurvilinear
