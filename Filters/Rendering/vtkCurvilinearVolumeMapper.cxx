@@ -69,6 +69,11 @@ struct vtkCurvilinearVolumeMapper::Internals
   // object the application configured, reports each problem itself, once.
   vtkNew<vtkCallbackCommand> ErrorSink;
 
+  // The window of the frame being rendered (for its abort check), and whether this frame
+  // was aborted on request, which is not an error.
+  vtkRenderWindow* Window = nullptr;
+  bool AbortRequested = false;
+
   // The renderer's camera and lights in the coordinates of the grid the caster renders.
   vtkNew<vtkCamera> Camera;
   vtkNew<vtkLightCollection> Lights;
@@ -135,6 +140,8 @@ vtkCurvilinearVolumeMapper::vtkCurvilinearVolumeMapper()
 {
   vtkCurvilinearRayCaster::UseThreadedBackend();
   this->Internal->Caster->AddObserver(vtkCommand::ErrorEvent, this->Internal->ErrorSink);
+  this->Internal->Caster->AddObserver(
+    vtkCommand::ProgressEvent, this, &vtkCurvilinearVolumeMapper::OnCasterProgress);
   this->Internal->Helper =
     vtkSmartPointer<vtkRayCastImageDisplayHelper>::Take(vtkRayCastImageDisplayHelper::New());
   this->Internal->RayEnd->SetName("RayEndDistances");
@@ -498,9 +505,18 @@ void vtkCurvilinearVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   caster->SetEmptySpaceSkipping(this->EmptySpaceSkipping);
   caster->SetFragmentOutput(controller != nullptr);
 
-  if (castRays && !caster->Render())
+  in.Window = ren->GetRenderWindow();
+  in.AbortRequested = false;
+  this->SetAbortExecute(0);
+  this->UpdateProgress(0.0);
+  const bool rendered = castRays && caster->Render();
+  in.Window = nullptr;
+  if (castRays && !rendered)
   {
-    this->ReportError(caster->GetErrorMessage());
+    if (!in.AbortRequested)
+    {
+      this->ReportError(caster->GetErrorMessage());
+    }
     if (!controller)
     {
       in.Timer->StopTimer();
@@ -619,6 +635,18 @@ bool vtkCurvilinearVolumeMapper::CompositeProcesses(
     this->LastReportedError.clear();
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkCurvilinearVolumeMapper::OnCasterProgress(vtkObject*, unsigned long, void* fraction)
+{
+  this->UpdateProgress(*static_cast<double*>(fraction));
+  Internals& in = *this->Internal;
+  if (this->GetAbortExecute() || (in.Window && in.Window->CheckAbortStatus()))
+  {
+    in.AbortRequested = true;
+    in.Caster->AbortRenderOn();
+  }
 }
 
 //------------------------------------------------------------------------------

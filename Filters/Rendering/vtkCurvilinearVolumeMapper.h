@@ -285,6 +285,13 @@ protected:
   bool CompositeProcesses(
     vtkMultiProcessController* controller, int nx, int ny, bool castRays, bool& cached);
 
+  /**
+   * The caster's ProgressEvent: passed on as this mapper's progress (UpdateProgress, which
+   * ParaView shows as its progress bar), and the caster told to stop when the application
+   * asks this mapper (AbortExecute) or the render window (CheckAbortStatus) to abort.
+   */
+  void OnCasterProgress(vtkObject* caster, unsigned long event, void* fraction);
+
   int ArrayComponent = 0;
   float ImageSampleDistance = 1.0f;
   float MinimumImageSampleDistance = 1.0f;

@@ -5,6 +5,7 @@
 #include "vtkCurvilinearVolumeRepresentation.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkCommand.h"
 #include "vtkCommunicator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkCurvilinearVolumeMapper.h"
@@ -43,6 +44,8 @@ vtkCurvilinearVolumeRepresentation::vtkCurvilinearVolumeRepresentation()
   this->VolumeMapper->SetInteractiveUpdateRate(30.0);
   this->Actor->SetMapper(this->VolumeMapper);
   this->Actor->SetEnableLOD(0);
+  this->VolumeMapper->AddObserver(
+    vtkCommand::ProgressEvent, this, &vtkCurvilinearVolumeRepresentation::OnMapperProgress);
   vtkMath::UninitializeBounds(this->WholeBounds);
 }
 
@@ -201,6 +204,12 @@ void vtkCurvilinearVolumeRepresentation::RestoreViewSettings()
     view->SetUseDepthPeelingForVolumes(true);
   }
   this->RestoreDepthPeelingForVolumes = false;
+}
+
+//------------------------------------------------------------------------------
+void vtkCurvilinearVolumeRepresentation::OnMapperProgress(vtkObject*, unsigned long, void* fraction)
+{
+  this->UpdateProgress(*static_cast<double*>(fraction));
 }
 
 //------------------------------------------------------------------------------

@@ -108,6 +108,9 @@ protected:
   /// Turns the view's depth peeling of volumes back on if this representation turned it off.
   void RestoreViewSettings();
 
+  /// The mapper's progress as this representation's, which ParaView's progress bar shows.
+  void OnMapperProgress(vtkObject* mapper, unsigned long event, void* fraction);
+
   vtkSmartPointer<vtkDataObject> Cache;
   vtkSmartPointer<vtkCurvilinearVolumeMapper> VolumeMapper;
   // Bounds of the whole dataset, over all ranks (this->DataBounds holds what this rank

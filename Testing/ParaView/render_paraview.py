@@ -17,8 +17,8 @@ usage: render_paraview.py DATASET LAYOUT OUT.png [--surfaces] [--shade] [--size 
   --sample-distance D   the representation's SampleDistance (default 0: automatic)
   --connect HOST:PORT   renders on a pvserver (pvpython as its client)
 
-Writes OUT.png and OUT.json: {"ranks", "image_size", "parallel", "sample_distance"} (what
-the mapper on rank 0 did in the last frame; "parallel": it composited the fragments of all
+Writes OUT.png and OUT.json: {"ranks", "image_size", "progress", "parallel",
+"sample_distance"} (what the representation and mapper on rank 0 did in the last frame; "parallel": it composited the fragments of all
 ranks). A client of a pvserver, whose mapper does not render, writes {"remote": true,
 "client_points": the number of grid points delivered to the client}.
 """
@@ -107,14 +107,20 @@ def main():
         sphere.AmbientColor = sphere.DiffuseColor = [0.9, 0.3, 0.3]
         sphere.Opacity = 0.5
 
+    # The representation's progress during the final frame (ParaView's progress bar).
+    representation = display.GetClientSideObject().GetActiveRepresentation()
+    progress = []
+    representation.AddObserver("ProgressEvent",
+                               lambda caller, event: progress.append(caller.GetProgress()))
     cv.save(view, args.out)
-    mapper = display.GetClientSideObject().GetActiveRepresentation().GetActor().GetMapper()
+    mapper = representation.GetActor().GetMapper()
     # What the client's mapper was handed: nothing, if the volume stayed on the server.
     delivered = mapper.GetInput()
     report = {"remote": True,
               "client_points": delivered.GetNumberOfPoints() if delivered else 0}
     if not args.connect:
         report = {"ranks": cv.mpi_ranks(), "image_size": list(mapper.GetLastImageSize()),
+                  "progress": progress,
                   "parallel": mapper.GetController() is not None,
                   "sample_distance": mapper.GetRayCaster().GetEffectiveSampleDistance()}
     with open(os.path.splitext(args.out)[0] + ".json", "w") as f:

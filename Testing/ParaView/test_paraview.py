@@ -61,7 +61,12 @@ def run(ranks, arguments, folder, name):
     else:
         command, env = mpi_command(ranks, os.environ["PVBATCH"], RENDER, *arguments, out)
     print("$", " ".join(command), flush=True)
-    done = cv.run_with_display(command, env, TIMEOUT_S, name)
+    return finish(cv.run_with_display(command, env, TIMEOUT_S, name), folder, name)
+
+
+def finish(done, folder, name):
+    """(RGB image, JSON report) of a finished render_paraview.py run named `name`."""
+    out = os.path.join(folder, name + ".png")
     if done.returncode == cv.SKIP:
         cv.skip(done.stdout.strip().splitlines()[-1] if done.stdout.strip() else name)
     cv.check(done.returncode == 0 and os.path.isfile(out),
@@ -80,7 +85,22 @@ def free_port():
 
 def run_on_server(ranks, arguments, folder):
     """Starts pvserver on `ranks` MPI ranks, renders with pvpython connected to it, stops
-    the server; returns what run() returns."""
+    the server; returns what run() returns. Starts over (up to three times in all) when
+    the server could not connect to the X server (see cvparaview.run_with_display)."""
+    for attempt in range(3):
+        try:
+            return serve_once(ranks, arguments, folder)
+        except XServerRefused:
+            print("pvserver could not connect to the X server; once more", flush=True)
+            time.sleep(2.0)
+    cv.check(False, "pvserver could not connect to the X server three times")
+
+
+class XServerRefused(Exception):
+    pass
+
+
+def serve_once(ranks, arguments, folder):
     port = free_port()
     command, env = mpi_command(ranks, os.environ["PVSERVER"], f"--server-port={port}",
                                "--force-offscreen-rendering")
@@ -93,7 +113,14 @@ def run_on_server(ranks, arguments, folder):
             cv.check(server.poll() is None and time.time() < deadline,
                      f"pvserver did not start:\n{open(log.name).read()[-3000:]}")
             time.sleep(0.5)
-        return run(0, [*arguments, "--connect", f"localhost:{port}"], folder, "client")
+        out = os.path.join(folder, "client.png")
+        command = [os.environ["PVPYTHON"], RENDER, *arguments, "--connect", f"localhost:{port}",
+                   out]
+        print("$", " ".join(command), flush=True)
+        done = cv.run_with_display(command, dict(os.environ), TIMEOUT_S, "client")
+        if done.returncode != 0 and "bad X server connection" in open(log.name).read():
+            raise XServerRefused()
+        return finish(done, folder, "client")
     finally:
         server.terminate()
         try:
@@ -162,6 +189,11 @@ def main():
         if mode == "serial":
             image, report = run(0, arguments, folder, "pvpython")
             cv.check(not report["parallel"], "pvpython rendered in parallel")
+            # The frame's progress, passed on by the representation between its own
+            # pipeline progress (0 and 1 around updates).
+            during = [p for p in report["progress"] if 0.0 < p < 1.0]
+            cv.check(len(during) >= 10 and during == sorted(during),
+                     f"the representation reported no rising progress: {report['progress']}")
             cv.check(report["image_size"] == [300, 300],
                      f"still render at {report['image_size']}")
         else:

@@ -8,6 +8,7 @@ set(TestCurvilinearVolumeMapperDirect_ARGS --scene "${scene_dir}/terrain_plume.j
 set(TestCurvilinearVolumeMapperInteractive_ARGS --scene "${scene_dir}/terrain_plume.json")
 set(TestCurvilinearVolumeMapperTransform_ARGS --scene "${scene_dir}/terrain_plume_shaded.json")
 set(TestCurvilinearVolumeMapperErrors_ARGS --scene "${scene_dir}/terrain_plume.json")
+set(TestCurvilinearVolumeMapperProgress_ARGS --scene "${scene_dir}/terrain_plume.json")
 
 vtk_add_test_cxx(vtkCurvilinearVolumeRenderingCxxTests tests
   NO_DATA
@@ -18,6 +19,7 @@ vtk_add_test_cxx(vtkCurvilinearVolumeRenderingCxxTests tests
   TestCurvilinearVolumeMapperInteractive.cxx,NO_VALID
   TestCurvilinearVolumeMapperTransform.cxx,NO_VALID
   TestCurvilinearVolumeMapperErrors.cxx,NO_VALID
+  TestCurvilinearVolumeMapperProgress.cxx,NO_VALID
   TestCurvilinearVersusFixedPoint.cxx,NO_VALID)
 vtk_test_cxx_executable(vtkCurvilinearVolumeRenderingCxxTests tests
   RENDERING_FACTORY
