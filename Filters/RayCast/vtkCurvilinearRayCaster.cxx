@@ -466,19 +466,11 @@ bool vtkCurvilinearRayCaster::RenderChecked()
   }
   in.Blocks = std::move(blocks);
 
-  // Transfer functions: copied only when the property changed.
-  vtkVolumeProperty* property = in.Property;
-  if (in.TransferProperty != property || in.TransferTime != property->GetMTime())
+  if (!this->UpdateTransferFunctions())
   {
-    const std::string error = in.Transfer.Set(property);
-    if (!error.empty())
-    {
-      in.TransferProperty = nullptr; // checked again next frame
-      return this->Fail(error);
-    }
-    in.TransferProperty = property;
-    in.TransferTime = property->GetMTime();
+    return false;
   }
+  vtkVolumeProperty* property = in.Property;
   const double unitDistance = property->GetScalarOpacityUnitDistance(0);
   if (!(unitDistance > 0.0) || !std::isfinite(unitDistance))
   {
@@ -656,11 +648,9 @@ bool vtkCurvilinearRayCaster::CompositeFragments(
   {
     return this->Fail("no volume property (transfer functions)");
   }
-  const std::string error = in.Transfer.Set(in.Property);
-  in.TransferProperty = nullptr; // the frame's copy is no longer the property's
-  if (!error.empty())
+  if (!this->UpdateTransferFunctions())
   {
-    return this->Fail(error);
+    return false;
   }
   std::vector<const FragmentImage*> pointers;
   for (const FragmentImage& part : parts)
@@ -671,6 +661,26 @@ bool vtkCurvilinearRayCaster::CompositeFragments(
   vtkCurvilinear::CompositeFragments(pointers, static_cast<int>(pixels), in.Transfer,
     static_cast<vtkCurvilinear::BlendMode>(this->BlendMode), in.Image->GetPointer(0));
   in.Image->Modified();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkCurvilinearRayCaster::UpdateTransferFunctions()
+{
+  Internals& in = *this->Internal;
+  vtkVolumeProperty* property = in.Property;
+  if (in.TransferProperty == property && in.TransferTime == property->GetMTime())
+  {
+    return true;
+  }
+  const std::string error = in.Transfer.Set(property);
+  if (!error.empty())
+  {
+    in.TransferProperty = nullptr; // checked again next frame
+    return this->Fail(error);
+  }
+  in.TransferProperty = property;
+  in.TransferTime = property->GetMTime();
   return true;
 }
 

@@ -315,6 +315,8 @@ private:
 
   bool Fail(const std::string& message);
   bool RenderChecked();
+  /// Copies the property's transfer functions when it changed since the last copy.
+  bool UpdateTransferFunctions();
 
   struct Internals;
   std::unique_ptr<Internals> Internal;
