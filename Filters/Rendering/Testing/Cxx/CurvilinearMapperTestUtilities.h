@@ -86,6 +86,20 @@ inline void CopyCamera(vtkCamera* from, vtkCamera* to)
   to->SetParallelScale(from->GetParallelScale());
 }
 
+/// Failed checks, each printed: check(condition, "what it means"), then check.Ok.
+struct Checks
+{
+  bool Ok = true;
+  void operator()(bool condition, const char* what)
+  {
+    if (!condition)
+    {
+      std::cerr << "FAILED: " << what << "\n";
+      this->Ok = false;
+    }
+  }
+};
+
 /// A window with one renderer holding the mapper's volume, set up from the scene.
 struct View
 {
@@ -93,6 +107,22 @@ struct View
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkVolume> Volume;
   vtkNew<vtkCurvilinearVolumeMapper> Mapper;
+  vtkSmartPointer<vtkCurvilinearScene> Scene;
+  vtkSmartPointer<vtkStructuredGrid> Grid;
+
+  /// The example grid seen as the scene file named by --scene says; false (the reason
+  /// printed) when the scene cannot be read.
+  bool SetupExample(int argc, char* argv[])
+  {
+    this->Scene = LoadScene(argc, argv);
+    if (!this->Scene)
+    {
+      return false;
+    }
+    this->Grid = MakePlume();
+    this->Setup(this->Scene, this->Grid);
+    return true;
+  }
 
   void Setup(vtkCurvilinearScene* scene, vtkStructuredGrid* grid, int size = WindowSize)
   {

@@ -207,14 +207,13 @@ bool CheckComposition(
 int TestCurvilinearVolumeMapperDepth(int argc, char* argv[])
 {
   using namespace mapper_test;
-  vtkSmartPointer<vtkCurvilinearScene> scene = LoadScene(argc, argv);
-  if (!scene)
+  View view;
+  if (!view.SetupExample(argc, argv))
   {
     return EXIT_FAILURE;
   }
-  vtkSmartPointer<vtkStructuredGrid> grid = MakePlume();
-  View view;
-  view.Setup(scene, grid);
+  vtkCurvilinearScene* scene = view.Scene;
+  vtkStructuredGrid* grid = view.Grid;
 
   vtkNew<vtkPlaneSource> wall;
   wall->SetOrigin(WallX, WallY[0], WallZ[0]);

@@ -40,14 +40,13 @@ void OnError(vtkObject*, unsigned long, void* clientData, void* callData)
 int TestCurvilinearVolumeMapperErrors(int argc, char* argv[])
 {
   using namespace mapper_test;
-  vtkSmartPointer<vtkCurvilinearScene> scene = LoadScene(argc, argv);
-  if (!scene)
+  View view;
+  if (!view.SetupExample(argc, argv))
   {
     return EXIT_FAILURE;
   }
-  vtkSmartPointer<vtkStructuredGrid> grid = MakePlume();
-  View view;
-  view.Setup(scene, grid);
+  vtkCurvilinearScene* scene = view.Scene;
+  vtkStructuredGrid* grid = view.Grid;
   vtkCurvilinearVolumeMapper* mapper = view.Mapper;
   ErrorLog log;
   vtkNew<vtkCallbackCommand> observer;

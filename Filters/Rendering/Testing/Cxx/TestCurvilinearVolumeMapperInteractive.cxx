@@ -10,24 +10,14 @@
 int TestCurvilinearVolumeMapperInteractive(int argc, char* argv[])
 {
   using namespace mapper_test;
-  vtkSmartPointer<vtkCurvilinearScene> scene = LoadScene(argc, argv);
-  if (!scene)
+  View view;
+  if (!view.SetupExample(argc, argv))
   {
     return EXIT_FAILURE;
   }
-  vtkSmartPointer<vtkStructuredGrid> grid = MakePlume();
-  View view;
-  view.Setup(scene, grid);
   vtkCurvilinearVolumeMapper* mapper = view.Mapper;
   vtkCamera* camera = view.Renderer->GetActiveCamera();
-  bool ok = true;
-  auto check = [&ok](bool condition, const char* what) {
-    if (!condition)
-    {
-      std::cerr << "FAILED: " << what << "\n";
-      ok = false;
-    }
-  };
+  Checks check;
   auto frame = [&](const char* label) {
     camera->Azimuth(1.0); // a new view each frame, as while interacting
     view.Renderer->ResetCameraClippingRange();
@@ -85,5 +75,5 @@ int TestCurvilinearVolumeMapperInteractive(int argc, char* argv[])
   check(mapper->GetLastImageSampleDistance() == 2.0f &&
       mapper->GetLastImageSize()[0] == WindowSize / 2,
     "AutoAdjustSampleDistances off obeys ImageSampleDistance");
-  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+  return check.Ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -12,23 +12,13 @@
 int TestCurvilinearVolumeMapperProgress(int argc, char* argv[])
 {
   using namespace mapper_test;
-  vtkSmartPointer<vtkCurvilinearScene> scene = LoadScene(argc, argv);
-  if (!scene)
+  View view;
+  if (!view.SetupExample(argc, argv))
   {
     return EXIT_FAILURE;
   }
-  vtkSmartPointer<vtkStructuredGrid> grid = MakePlume();
-  View view;
-  view.Setup(scene, grid);
   vtkCurvilinearVolumeMapper* mapper = view.Mapper;
-  bool ok = true;
-  auto check = [&ok](bool condition, const char* what) {
-    if (!condition)
-    {
-      std::cerr << "FAILED: " << what << "\n";
-      ok = false;
-    }
-  };
+  Checks check;
 
   std::vector<double> fractions;
   vtkNew<vtkCallbackCommand> progress;
@@ -85,5 +75,5 @@ int TestCurvilinearVolumeMapperProgress(int argc, char* argv[])
   view.Window->Render();
   check(!fractions.empty() && fractions.back() == 1.0, "the next frame renders in full");
   check(mapper->GetRayCaster()->GetStatistics().Rays == fullRays, "the next frame casts every ray");
-  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+  return check.Ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
