@@ -109,7 +109,21 @@ public:
     long long& boundaryTests) const override
   {
     this->Frame.Camera.Ray(i, j, ray.Origin, ray.Direction);
-    if (!this->FindSpans(tile, i, j, ray, tNear, tFar))
+    // No cell lies outside the grid's box: a stretch that the boundary crossings leave
+    // open (folded or degenerate boundaries) must not run on to the far plane.
+    double tBoxNear, tBoxFar;
+    const Vec3 inverse(1.0 / ray.Direction[0], 1.0 / ray.Direction[1], 1.0 / ray.Direction[2]);
+    if (!this->Frame.BrickSet->GridBounds().Intersect(ray.Origin, inverse, tBoxNear, tBoxFar))
+    {
+      return false;
+    }
+    tNear = std::max(tNear, tBoxNear);
+    tFar = std::min(tFar, tBoxFar);
+    if (!(tNear <= tFar))
+    {
+      return false;
+    }
+    if (!this->FindSpans(tile, i, j, ray, inverse, tNear, tFar))
     {
       return false; // the ray sees no brick that could be visible
     }
@@ -235,7 +249,8 @@ private:
   }
 
   /// Stretches of the ray inside non-transparent brick boxes; false if there are none.
-  bool FindSpans(int tile, int i, int j, BlockRay& ray, double tNear, double tFar) const
+  bool FindSpans(int tile, int i, int j, BlockRay& ray, const Vec3& inverse, double tNear,
+    double tFar) const
   {
     std::vector<Span>& spans = ray.Spans;
     spans.clear();
@@ -244,7 +259,6 @@ private:
       spans.push_back({ tNear, tFar });
       return true;
     }
-    const Vec3 inverse(1.0 / ray.Direction[0], 1.0 / ray.Direction[1], 1.0 / ray.Direction[2]);
     const auto& visible = *this->Frame.VisibleBricks;
     for (int n = this->Boxes.Begin(tile); n < this->Boxes.End(tile); ++n)
     {

@@ -108,6 +108,8 @@ public:
     return static_cast<long long>(this->BrickDims[0]) * this->BrickDims[1] * this->BrickDims[2];
   }
   const Box& Bounds(long long brick) const { return this->Boxes[static_cast<std::size_t>(brick)]; }
+  /// The box around every brick (empty for a grid without cells).
+  const Box& GridBounds() const { return this->Nodes.empty() ? this->EmptyBox : this->Nodes[0].Bounds; }
   float RangeMin(long long brick) const { return this->Ranges[2 * brick]; }
   float RangeMax(long long brick) const { return this->Ranges[2 * brick + 1]; }
   /// Cell index range [lo, hi) of a brick.
@@ -144,6 +146,7 @@ private:
   std::vector<Box> Boxes;
   std::vector<float> Ranges; // min, max per brick; min > max for a brick with no values
   std::vector<Node> Nodes;
+  Box EmptyBox;
 };
 
 //------------------------------------------------------------------------------
