@@ -356,7 +356,7 @@ private:
         {
           for (int i = lo[0]; i < hi[0]; ++i)
           {
-            if (this->CellBoxContains(i, j, k, p))
+            if (this->CellMayContain(i, j, k, p))
             {
               const int ijk[3] = { i, j, k };
               this->Load(ijk);
@@ -378,24 +378,71 @@ private:
     return found;
   }
 
-  bool CellBoxContains(int i, int j, int k, const Vec3& p) const
+  /**
+   * False only when p is certainly outside cell (i,j,k), which spares the multi-start
+   * Newton of InverseMapInside. The cell's points are convex combinations of its corners
+   * (the trilinear weights are non-negative and sum to one), so p is outside when some
+   * direction puts it beyond every corner: the axes (the cell's box) and the normals to
+   * each pair of the cell's mean edges, which at once reject the points beside a flat or
+   * needle-like cell, where Newton would iterate from every start in vain. Both keep a
+   * margin of 1e-9 of the cell's size; a direction that overflows or vanishes (NaN, zero)
+   * rejects nothing.
+   */
+  bool CellMayContain(int i, int j, int k, const Vec3& p) const
   {
     long long ids[8];
     this->Grid.CornerIds(i, j, k, ids);
+    Vec3 x[8];
     Vec3 lo(HUGE_VAL, HUGE_VAL, HUGE_VAL), hi(-HUGE_VAL, -HUGE_VAL, -HUGE_VAL);
-    for (long long id : ids)
+    for (int c = 0; c < 8; ++c)
     {
-      const Vec3 x = this->Grid.Point(id);
+      x[c] = this->Grid.Point(ids[c]);
       for (int a = 0; a < 3; ++a)
       {
-        lo[a] = std::min(lo[a], x[a]);
-        hi[a] = std::max(hi[a], x[a]);
+        lo[a] = std::min(lo[a], x[c][a]);
+        hi[a] = std::max(hi[a], x[c][a]);
       }
     }
-    const double margin = 1e-9 * (hi[0] - lo[0] + hi[1] - lo[1] + hi[2] - lo[2]);
+    const double size = hi[0] - lo[0] + hi[1] - lo[1] + hi[2] - lo[2];
+    const double margin = 1e-9 * size;
     for (int a = 0; a < 3; ++a)
     {
       if (p[a] < lo[a] - margin || p[a] > hi[a] + margin)
+      {
+        return false;
+      }
+    }
+    if (!(size > 0.0 && size < HUGE_VAL))
+    {
+      return true;
+    }
+    // Mean edge along each index direction (corner bit a is the step along axis a), in
+    // units of the cell's size so that the products below cannot overflow.
+    Vec3 edge[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      for (int c = 0; c < 8; ++c)
+      {
+        if (!((c >> a) & 1))
+        {
+          edge[a] = edge[a] + (0.25 / size) * (x[c | (1 << a)] - x[c]);
+        }
+      }
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      const Vec3 normal = Cross(edge[(a + 1) % 3], edge[(a + 2) % 3]);
+      double low = HUGE_VAL, high = -HUGE_VAL;
+      for (int c = 1; c < 8; ++c)
+      {
+        const double d = Dot(normal, x[c] - x[0]);
+        low = std::min(low, d);
+        high = std::max(high, d);
+      }
+      low = std::min(low, 0.0); // corner 0 itself
+      high = std::max(high, 0.0);
+      const double d = Dot(normal, p - x[0]), slack = margin * Norm(normal);
+      if (d < low - slack || d > high + slack)
       {
         return false;
       }

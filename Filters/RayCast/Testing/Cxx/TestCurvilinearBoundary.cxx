@@ -2,8 +2,12 @@
 // two crossings of a saddle, rays through shared edges and vertices), the turning of
 // crossings into intervals (seams, duplicates, grazing rays, rays starting inside), and,
 // on a non-convex C-shaped grid that rays leave and re-enter and on strongly twisted
-// cells, intervals against an exhaustive point-in-cell test along each ray.
+// cells, intervals against an exhaustive point-in-cell test along each ray. Then the
+// point locator's global search: it finds every point of twisted cells, and rejects the
+// points beside flat and needle-like cells without a Newton solve.
+#include "CurvilinearTestUtilities.h"
 #include "vtkCurvilinearBoundarySurface.h"
+#include "vtkCurvilinearCellLocator.h"
 #include "vtkCurvilinearGridView.h"
 
 #include "vtkMath.h"
@@ -20,14 +24,7 @@ using namespace vtkCurvilinear;
 
 namespace
 {
-bool Expect(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-  }
-  return condition;
-}
+using curvilinear_test::Expect;
 
 bool TestPatch()
 {
@@ -241,6 +238,13 @@ bool CheckIntervals(const TestGrid& grid, const Vec3& lo, const Vec3& hi, int mi
     Expect(mismatches == 0, name + ": intervals match the cells exactly");
 }
 
+/// Where the points of a column whose layers turn 6 degrees more each are.
+Vec3 TwistedColumn(int i, int j, int k)
+{
+  const double angle = k * 6.0 * vtkMath::Pi() / 180.0, x = i - 1.5, y = j - 1.5;
+  return Vec3(x * std::cos(angle) - y * std::sin(angle), x * std::sin(angle) + y * std::cos(angle), 0.5 * k);
+}
+
 bool TestGrids()
 {
   bool ok = true;
@@ -260,10 +264,80 @@ bool TestGrids()
   }), Vec3(-2, -2, 0), Vec3(2, 2, 0.5), 0, "twisted cell");
   // A column whose layers turn 6 degrees more each.
   const int column[3] = { 4, 4, 8 };
-  ok &= CheckIntervals(TestGrid(column, [](int i, int j, int k) {
-    const double angle = k * 6.0 * vtkMath::Pi() / 180.0, x = i - 1.5, y = j - 1.5;
-    return Vec3(x * std::cos(angle) - y * std::sin(angle), x * std::sin(angle) + y * std::cos(angle), 0.5 * k);
-  }), Vec3(-1.5, -1.5, 0), Vec3(1.5, 1.5, 3.5), 0, "twisted column");
+  ok &= CheckIntervals(TestGrid(column, TwistedColumn), Vec3(-1.5, -1.5, 0), Vec3(1.5, 1.5, 3.5), 0,
+    "twisted column");
+  return ok;
+}
+
+/**
+ * The locator's last resort searches every cell whose box holds a point. Its prefilter
+ * must keep every point of a cell (here random points of twisted cells, each found again
+ * from no hint), and should reject the points beside flat and needle-like cells, whose
+ * boxes are large but which hold nothing, before any Newton solve (each cell whose
+ * geometry is loaded counts in CellsVisited): with the box test alone such grids took
+ * seconds for a few pixels (Testing/Fuzz/README.md, finding 21).
+ */
+bool TestGlobalSearch()
+{
+  bool ok = true;
+  using Locator = CellLocator<GridView<double, double>>;
+  const int column[3] = { 4, 4, 8 };
+  const TestGrid twisted(column, TwistedColumn);
+  Bricks bricks;
+  bricks.BuildGeometry(twisted.View);
+  LocatorCounters counters;
+  Locator locator(twisted.View, bricks, LocatorStrategy::CellWalk, counters);
+  vtkNew<vtkMinimalStandardRandomSequence> random;
+  random->SetSeed(5);
+  int found = 0;
+  for (int n = 0; n < 2000; ++n)
+  {
+    int ijk[3];
+    twisted.View.CellIndex(static_cast<long long>(n % twisted.View.NumberOfCells()), ijk);
+    TrilinearGeometry cell;
+    twisted.View.LoadGeometry(ijk[0], ijk[1], ijk[2], cell);
+    const Vec3 p = cell.Evaluate(Vec3(random->GetNextRangeValue(0, 1),
+      random->GetNextRangeValue(0, 1), random->GetNextRangeValue(0, 1)));
+    locator.Restart(-1);
+    found += locator.Locate(p) && IsInside(locator.R) &&
+      MaxAbs(locator.Geometry.Evaluate(locator.R) - p) < 1e-9;
+  }
+  std::cout << "twisted column: " << found << " of 2000 points found by the global search\n";
+  ok &= Expect(found == 2000, "the global search finds every point of twisted cells");
+
+  // Cells of zero thickness on the plane z = x + y (both layers of points on it), and one
+  // cell whose corners lie near the diagonal of the unit cube: points in their boxes, off
+  // the plane and the diagonal, are in no cell.
+  const int layer[3] = { 3, 3, 2 };
+  const TestGrid flat(layer, [](int i, int j, int) { return Vec3(i, j, i + j); });
+  const int single[3] = { 2, 2, 2 };
+  const TestGrid needle(single, [](int i, int j, int k) {
+    const double t = (i + 2 * j + 4 * k) / 7.0;
+    return Vec3(t, t + 1e-3 * i, t + 1e-3 * j);
+  });
+  for (const TestGrid* grid : { &flat, &needle })
+  {
+    Bricks gridBricks;
+    gridBricks.BuildGeometry(grid->View);
+    LocatorCounters work;
+    Locator search(grid->View, gridBricks, LocatorStrategy::CellWalk, work);
+    const double extent = grid == &flat ? 2.0 : 1.0;
+    int located = 0;
+    for (int n = 0; n < 500; ++n)
+    {
+      const double x = random->GetNextRangeValue(0, extent), y = random->GetNextRangeValue(0, extent);
+      const Vec3 p = grid == &flat ? Vec3(x, y, x + y + (n % 2 ? 0.3 : -0.3))
+                                   : Vec3(x, y, random->GetNextRangeValue(0, 1));
+      search.Restart(-1);
+      located += search.Locate(p);
+    }
+    const std::string name = grid == &flat ? "flat cells" : "needle cell";
+    std::cout << name << ": 500 points beside them, " << located << " located, "
+              << work.GlobalSearches << " global searches, " << work.CellsVisited
+              << " cells loaded\n";
+    ok &= Expect(located == 0 && work.GlobalSearches == 500 && work.CellsVisited == 0,
+      name + ": points beside them are rejected without loading a cell");
+  }
   return ok;
 }
 } // namespace
@@ -273,5 +347,6 @@ int TestCurvilinearBoundary(int, char*[])
   bool ok = TestPatch();
   ok &= TestIntervals();
   ok &= TestGrids();
+  ok &= TestGlobalSearch();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
