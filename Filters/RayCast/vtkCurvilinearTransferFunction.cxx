@@ -2,6 +2,7 @@
 #include "vtkCurvilinearTransferFunction.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkDiscretizableColorTransferFunction.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkVolumeProperty.h"
 
@@ -40,6 +41,59 @@ std::string NodeError(const char* what, int n, const double* values, int count, 
   }
   message << "); " << rule;
   return message.str();
+}
+using Color3 = PiecewiseLinear<3>::Value;
+
+/**
+ * Samples a function whose colour space is CIEDE2000 segment by segment. VTK searches a
+ * shortest colour path per segment once per GetTable call, but again for every entry of
+ * a segment whose end colours are nearly equal (0.13 s each: minutes for a full table);
+ * there its colours stay within the end colours' difference of them, so such a segment
+ * (ends within CloseColors in every channel) is taken as linear in RGB.
+ */
+void SampleCIEDE2000(vtkColorTransferFunction* color, std::vector<double>& x, std::vector<Color3>& y)
+{
+  constexpr double CloseColors = 0.05;
+  const int size = color->GetSize();
+  double range[2];
+  color->GetRange(range);
+  const double width = range[1] - range[0];
+  bool tabulated = false; // the previous segment was sampled from VTK, its end included
+  for (int n = 0; n < size; ++n)
+  {
+    double a[6], b[6];
+    color->GetNodeValue(n, a);
+    const bool last = n + 1 == size;
+    if (!last)
+    {
+      color->GetNodeValue(n + 1, b);
+    }
+    const bool close = last ||
+      (std::fabs(a[1] - b[1]) < CloseColors && std::fabs(a[2] - b[2]) < CloseColors &&
+        std::fabs(a[3] - b[3]) < CloseColors);
+    if (close || !(b[0] > a[0]))
+    {
+      if (!(last && tabulated))
+      {
+        x.push_back(a[0]);
+        y.push_back({ ClampUnit(a[1]), ClampUnit(a[2]), ClampUnit(a[3]) });
+      }
+      tabulated = false;
+      continue;
+    }
+    const int samples = std::max(2, static_cast<int>(SampledNodes * ((b[0] - a[0]) / width)));
+    std::vector<double> table(3 * static_cast<std::size_t>(samples));
+    color->GetTable(a[0], b[0], samples, table.data());
+    // An inner segment's end is the next one's start; at the last node VTK's path ends on
+    // its sampled colour, not on the node's, and that is what VTK shows there.
+    tabulated = n + 2 == size;
+    for (int m = 0; m + (tabulated ? 0 : 1) < samples; ++m)
+    {
+      x.push_back(a[0] + (b[0] - a[0]) * m / (samples - 1));
+      const double* rgb = table.data() + 3 * m;
+      y.push_back({ ClampUnit(rgb[0]), ClampUnit(rgb[1]), ClampUnit(rgb[2]) });
+    }
+  }
 }
 } // namespace
 
@@ -118,9 +172,16 @@ std::string TransferFunction::SetColor(vtkColorTransferFunction* color)
     {
       return NodeError("colour", n, node, 6, "the midpoint and sharpness must be in [0, 1]");
     }
+    // VTK's CIEDE2000 path search indexes a table of in-gamut colours: outside [0, 1] it
+    // crashes or runs for minutes.
+    if (color->GetColorSpace() == VTK_CTF_LAB_CIEDE2000 &&
+      !(ClampUnit(node[1]) == node[1] && ClampUnit(node[2]) == node[2] && ClampUnit(node[3]) == node[3]))
+    {
+      return NodeError("colour", n, node, 4, "in the CIEDE2000 colour space r, g, b must be in [0, 1]");
+    }
   }
   bool linear = size > 0 && color->GetColorSpace() == VTK_CTF_RGB &&
-    !color->IsA("vtkDiscretizableColorTransferFunction");
+    color->GetScale() == VTK_CTF_LINEAR && !color->IsA("vtkDiscretizableColorTransferFunction");
   for (int n = 0; linear && n < size; ++n)
   {
     double node[6];
@@ -132,18 +193,47 @@ std::string TransferFunction::SetColor(vtkColorTransferFunction* color)
   if (size > 0 && !linear)
   {
     // Colour spaces other than RGB, discretized maps, midpoint/sharpness edits: sample the
-    // function as VTK evaluates it (GetColor is virtual, so subclasses are honoured).
+    // function as VTK evaluates it. GetTable evaluates it in one pass (GetColor would
+    // search CIEDE2000's colour path again for every sample, 0.15 s each); it is not
+    // virtual, so a discretized or indexed map, whose GetColor differs, is asked per
+    // sample, and so is a logarithmic one, which GetTable samples at other scalars.
     x.clear();
     y.clear();
     double range[2];
     color->GetRange(range);
-    for (int n = 0; n < SampledNodes; ++n)
+    auto* discretizable = vtkDiscretizableColorTransferFunction::SafeDownCast(color);
+    const bool discretized = discretizable && discretizable->GetDiscretize();
+    const bool tabulate =
+      !color->GetIndexedLookup() && color->GetScale() == VTK_CTF_LINEAR && !discretized;
+    const bool ciede2000 = color->GetColorSpace() == VTK_CTF_LAB_CIEDE2000;
+    if (ciede2000 && !tabulate && !discretized)
     {
-      const double s = range[0] + (range[1] - range[0]) * n / (SampledNodes - 1);
-      double rgb[3];
-      color->GetColor(s, rgb);
-      x.push_back(s);
-      y.push_back({ ClampUnit(rgb[0]), ClampUnit(rgb[1]), ClampUnit(rgb[2]) });
+      return "the colour transfer function uses the CIEDE2000 colour space with a "
+             "logarithmic scale or indexed lookup, which VTK evaluates at 0.15 s per value; "
+             "use a linear scale, or another colour space";
+    }
+    if (ciede2000 && tabulate)
+    {
+      SampleCIEDE2000(color, x, y);
+    }
+    else
+    {
+      std::vector<double> table(3 * SampledNodes);
+      if (tabulate)
+      {
+        color->GetTable(range[0], range[1], SampledNodes, table.data());
+      }
+      for (int n = 0; n < SampledNodes; ++n)
+      {
+        const double s = range[0] + (range[1] - range[0]) * n / (SampledNodes - 1);
+        double* rgb = table.data() + 3 * n;
+        if (!tabulate)
+        {
+          color->GetColor(s, rgb);
+        }
+        x.push_back(s);
+        y.push_back({ ClampUnit(rgb[0]), ClampUnit(rgb[1]), ClampUnit(rgb[2]) });
+      }
     }
   }
   const bool clamping = color && color->GetClamping();

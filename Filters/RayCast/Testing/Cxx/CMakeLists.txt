@@ -9,5 +9,6 @@ vtk_add_test_cxx(vtkCurvilinearVolumeRayCastCxxTests tests
   TestCurvilinearErrors.cxx
   TestCurvilinearLinearField.cxx
   TestCurvilinearProgress.cxx
-  TestCurvilinearSlab.cxx)
+  TestCurvilinearSlab.cxx
+  TestCurvilinearTransferFunction.cxx)
 vtk_test_cxx_executable(vtkCurvilinearVolumeRayCastCxxTests tests)
