@@ -393,6 +393,11 @@ public:
     {
       return this->Error("no DIMENSIONS and POINTS");
     }
+    if (this->NulByte)
+    {
+      return this->Error("a NUL byte in a word (VTK 9.2's legacy reader reads words as C "
+                         "strings, which end there, and then misreads the file)");
+    }
     return this->OtherFieldWords();
   }
 
@@ -500,6 +505,12 @@ private:
   {
     if (!(this->File >> std::setw(256) >> word))
     {
+      return false;
+    }
+    if (word.find('\0') != std::string::npos)
+    {
+      // VTK reads words as C strings, which end at the NUL: it would parse another file.
+      this->NulByte = true;
       return false;
     }
     for (char& c : word)
@@ -718,6 +729,7 @@ private:
   bool Binary = false;
   long long Tuples = 0;
   std::string Message;
+  bool NulByte = false; // a word with a NUL byte was read
   std::vector<long long> FieldKeywords; // where the FIELD keywords accepted start
 };
 
