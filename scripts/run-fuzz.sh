@@ -11,6 +11,8 @@
 #   BUILD_DIR   build folder (default build-fuzz/ in the checkout)
 #   WORK_DIR    working corpora and artifacts (default $BUILD_DIR/fuzz-work)
 #   KEEP_GOING  1: libFuzzer's fork mode, which goes on after a finding (for long runs)
+#   SEED        libFuzzer's -seed (default 0: a new random seed each run); CI fixes it so
+#               that a run explores the same inputs first every time
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$top/build-fuzz}
@@ -71,7 +73,7 @@ for target in "${targets[@]}"; do
   # -timeout: an input taking 10 s is a hang; -rss_limit_mb/-malloc_limit_mb: a small input
   # that needs more than 2 GiB is a finding (the machine's limits must give an error first).
   nice -n 19 "$build/bin/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-    -max_len=8192 -print_final_stats=1 -artifact_prefix="$artifacts/" "${dict[@]}" "${fork[@]}" \
+    -max_len=8192 -seed="${SEED:-0}" -print_final_stats=1 -artifact_prefix="$artifacts/" "${dict[@]}" "${fork[@]}" \
     "$corpus" >"$log" 2>&1 || result=$?
   runs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || true)
   if [ -z "$runs" ]; then
