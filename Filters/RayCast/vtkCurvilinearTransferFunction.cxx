@@ -155,6 +155,7 @@ std::string TransferFunction::SetColor(vtkColorTransferFunction* color)
   std::vector<double> x;
   std::vector<PiecewiseLinear<3>::Value> y;
   const int size = color ? color->GetSize() : 0;
+  const bool ciede2000 = size > 0 && color->GetColorSpace() == VTK_CTF_LAB_CIEDE2000;
   // Checked before VTK evaluates anything: a non-finite scalar gives a non-finite range,
   // on which vtkDiscretizableColorTransferFunction asserts.
   for (int n = 0; n < size; ++n)
@@ -174,7 +175,7 @@ std::string TransferFunction::SetColor(vtkColorTransferFunction* color)
     }
     // VTK's CIEDE2000 path search indexes a table of in-gamut colours: outside [0, 1] it
     // crashes or runs for minutes.
-    if (color->GetColorSpace() == VTK_CTF_LAB_CIEDE2000 &&
+    if (ciede2000 &&
       !(ClampUnit(node[1]) == node[1] && ClampUnit(node[2]) == node[2] && ClampUnit(node[3]) == node[3]))
     {
       return NodeError("colour", n, node, 4, "in the CIEDE2000 colour space r, g, b must be in [0, 1]");
@@ -205,7 +206,6 @@ std::string TransferFunction::SetColor(vtkColorTransferFunction* color)
     const bool discretized = discretizable && discretizable->GetDiscretize();
     const bool tabulate =
       !color->GetIndexedLookup() && color->GetScale() == VTK_CTF_LINEAR && !discretized;
-    const bool ciede2000 = color->GetColorSpace() == VTK_CTF_LAB_CIEDE2000;
     if (ciede2000 && !tabulate && !discretized)
     {
       return "the colour transfer function uses the CIEDE2000 colour space with a "
