@@ -5,6 +5,7 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 namespace vtkCurvilinear
@@ -77,6 +78,20 @@ public:
   }
   void Reduce() {}
 
+  /// Whether the abort flag is set; a pixel that sees it is left unfinished.
+  bool AbortRequested()
+  {
+    const bool abort = this->Settings.Abort && this->Settings.Abort->load(std::memory_order_relaxed);
+    if (abort)
+    {
+      this->Unfinished = true;
+    }
+    return abort;
+  }
+
+  /// Whether some pixel was left unfinished (black, or with its fragments missing).
+  bool IsUnfinished() const { return this->Unfinished; }
+
   FrameCounters Counters()
   {
     FrameCounters total;
@@ -147,6 +162,10 @@ private:
     const std::size_t pixel = static_cast<std::size_t>(j) * camera.Width + i;
     float* rgba = this->Image + 4 * pixel;
     rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0f;
+    if (this->AbortRequested())
+    {
+      return;
+    }
     ++scratch.Counters.Rays;
     Vec3 origin, direction;
     camera.Ray(i, j, origin, direction);
@@ -187,6 +206,10 @@ private:
         result.Reset(this->Settings.Blend);
       }
       const bool opaque = scratch.Marchers[stretch.Block]->March(ray, interval, result);
+      if (opaque && this->AbortRequested())
+      {
+        return;
+      }
       if (this->KeepFragments)
       {
         this->AddFragment(tile, pixel, interval, result);
@@ -239,6 +262,7 @@ private:
   std::vector<std::vector<Fragment>> TileFragments;
   std::vector<long long> PixelCounts;
   vtkSMPThreadLocal<Scratch> Local;
+  std::atomic<bool> Unfinished{ false };
 };
 } // namespace
 
@@ -250,17 +274,18 @@ FrameCounters RenderFrame(const std::vector<const BlockTracer*>& blocks,
   TileRenderer renderer(blocks, settings, image, fragments != nullptr);
   const int tiles = renderer.NumberOfTiles();
   const int band = std::max(1, tiles / 20);
-  completed = true;
-  for (int first = 0; first < tiles; first += band)
+  int last = 0;
+  while (last < tiles && !renderer.IsUnfinished())
   {
-    const int last = std::min(tiles, first + band);
+    const int first = last;
+    last = std::min(tiles, first + band);
     vtkSMPTools::For(first, last, 1, renderer);
     if (!progress(static_cast<double>(last) / tiles))
     {
-      completed = last == tiles;
       break;
     }
   }
+  completed = last == tiles && !renderer.IsUnfinished();
   if (fragments && completed)
   {
     renderer.Collect(*fragments);

@@ -23,6 +23,7 @@
 
 #include "vtkCurvilinearBlockTracer.h"
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -52,6 +53,7 @@ struct FrameSettings
   const float* RayEnd = nullptr; // per pixel, or null
   const TransferFunction* Transfer = nullptr;
   BlendMode Blend = BlendMode::Composite;
+  const std::atomic<bool>* Abort = nullptr; // set from any thread to stop the frame, or null
 };
 
 /// Summed work counters of a frame.
@@ -69,7 +71,9 @@ struct FrameCounters
  * Renders blocks (already binned) into image (width * height RGBA, bottom row first) or,
  * when fragments is not null, into fragments. The image is rendered in about twenty
  * bands of tiles; after each, progress(fraction done) is called on the calling thread,
- * and the frame stops (returning completed = false) when it returns false.
+ * and the frame stops (returning completed = false) when it returns false. Setting
+ * settings.Abort stops it sooner: every pixel, and every few hundred samples of a ray,
+ * reads the flag, so a frame of a few slow rays stops too (completed = false).
  */
 FrameCounters RenderFrame(const std::vector<const BlockTracer*>& blocks,
   const FrameSettings& settings, float* image, FragmentImage* fragments,

@@ -527,6 +527,7 @@ bool vtkCurvilinearRayCaster::RenderChecked()
   settings.RayEnd = in.RayEnd ? in.RayEnd->GetPointer(0) : nullptr;
   settings.Transfer = &in.Transfer;
   settings.Blend = static_cast<vtkCurvilinear::BlendMode>(this->BlendMode);
+  settings.Abort = &this->AbortRender;
   const bool composite = this->BlendMode == COMPOSITE_BLEND;
   const double valueScale = std::max(valueRange[1] - valueRange[0],
     1e-12 * std::max(std::fabs(valueRange[0]), std::fabs(valueRange[1])));
@@ -558,6 +559,7 @@ bool vtkCurvilinearRayCaster::RenderChecked()
     frame.Settings.Step = step;
     frame.Settings.UnitDistance = unitDistance;
     frame.Settings.TerminationThreshold = this->EarlyTerminationThreshold;
+    frame.Settings.Abort = &this->AbortRender;
     frame.Settings.Blend = settings.Blend;
     frame.Settings.GradientScale = 1e-9 * std::max(valueScale, 1e-300) / block->Diagonal();
     frame.Strategy = static_cast<vtkCurvilinear::LocatorStrategy>(this->LocatorStrategy);
@@ -705,5 +707,5 @@ void vtkCurvilinearRayCaster::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BlendMode: " << this->BlendMode << "\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
   os << indent << "FragmentOutput: " << this->FragmentOutput << "\n";
-  os << indent << "AbortRender: " << this->AbortRender << "\n";
+  os << indent << "AbortRender: " << this->AbortRender.load() << "\n";
 }

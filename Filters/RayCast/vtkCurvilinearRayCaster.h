@@ -36,6 +36,7 @@
 #include "vtkObject.h"
 #include "vtkSmartPointer.h" // for members
 
+#include <atomic> // for std::atomic
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
 #include <vector> // for std::vector
@@ -224,14 +225,17 @@ public:
 
   ///@{
   /**
-   * Set during a render (from a vtkCommand::ProgressEvent observer: the caster reports
-   * the fraction done, as a double*, about twenty times per frame) to stop it; Render()
-   * then returns false with the message "the render was aborted". Cleared when a render
-   * starts.
+   * Set during a render to stop it: from a vtkCommand::ProgressEvent observer (the caster
+   * reports the fraction done, as a double*, about twenty times per frame), or from any
+   * other thread, e.g. a watchdog or a user interface; the render threads read it at every
+   * pixel and every few hundred samples of a ray, so even a frame of a few very slow rays
+   * stops promptly. Render() then returns false with the message "the render was
+   * aborted". Cleared when a render starts. Setting it does not modify the caster.
    */
-  vtkSetMacro(AbortRender, bool);
-  vtkGetMacro(AbortRender, bool);
-  vtkBooleanMacro(AbortRender, bool);
+  void SetAbortRender(bool abort) { this->AbortRender.store(abort); }
+  bool GetAbortRender() const { return this->AbortRender.load(); }
+  void AbortRenderOn() { this->SetAbortRender(true); }
+  void AbortRenderOff() { this->SetAbortRender(false); }
   ///@}
 
   /**
@@ -307,7 +311,7 @@ protected:
   int BlendMode = COMPOSITE_BLEND;
   bool EmptySpaceSkipping = true;
   bool FragmentOutput = false;
-  bool AbortRender = false;
+  std::atomic<bool> AbortRender{ false };
 
 private:
   vtkCurvilinearRayCaster(const vtkCurvilinearRayCaster&) = delete;

@@ -13,7 +13,9 @@
  * skipping them does not change the image); blanked cells and NaN values are empty;
  * transparent samples are neither coloured nor shaded; gradients are computed only for
  * shaded samples. Maximum and minimum intensity take the extreme scalar along the ray and
- * map it through the transfer function.
+ * map it through the transfer function. A stretch is abandoned, as if the ray were opaque,
+ * once the frame's abort flag is set (polled every AbortPollSamples samples: one ray of a
+ * badly folded grid may take seconds).
  */
 #ifndef vtkCurvilinearRayMarcher_h
 #define vtkCurvilinearRayMarcher_h
@@ -24,6 +26,7 @@
 #include "vtkCurvilinearTransferFunction.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <vector>
 
@@ -52,7 +55,11 @@ struct MarchSettings
   BlendMode Blend = BlendMode::Composite;
   double GradientScale = 0.0; // gradients shorter than this count as vanished
   const Shading* Shader = nullptr; // null when shading is off
+  const std::atomic<bool>* Abort = nullptr; // set from any thread to stop the frame, or null
 };
+
+/// How many samples a stretch takes between two reads of the abort flag.
+constexpr long long AbortPollSamples = 256;
 
 /// Per-thread work counters of the marcher.
 struct MarchCounters
@@ -121,7 +128,8 @@ public:
   /**
    * Samples one stretch of a ray (origin, unit direction, in the grid's local
    * coordinates) where it overlaps spans (sorted, disjoint), compositing into result.
-   * Returns true when the ray is opaque enough to stop.
+   * Returns true when the ray is opaque enough to stop, or the frame is being aborted
+   * (AbortRequested()).
    */
   bool March(const Vec3& origin, const Vec3& direction, const RayInterval& interval,
     const std::vector<Span>& spans, Accumulator& result)
@@ -144,6 +152,10 @@ public:
       const long long m1 = std::min(n - 1, static_cast<long long>(std::floor(s1 / h - 0.5)));
       for (long long m = m0; m <= m1; ++m)
       {
+        if ((m - m0) % AbortPollSamples == 0 && this->AbortRequested())
+        {
+          return true;
+        }
         if (this->Sample(origin + (interval.T0 + (m + 0.5) * h) * direction, result))
         {
           return true;
@@ -151,6 +163,11 @@ public:
       }
     }
     return false;
+  }
+
+  bool AbortRequested() const
+  {
+    return this->Settings.Abort && this->Settings.Abort->load(std::memory_order_relaxed);
   }
 
 private:

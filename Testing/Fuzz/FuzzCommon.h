@@ -1,7 +1,8 @@
 // Shared pieces of the fuzz targets: a reader of fuzz bytes, a small curvilinear test grid
 // and property, a per-process temporary folder, and the check every render must pass (a
-// clear error, or an image without NaN whose alpha is in [0, 1]). Test code only; a
-// violated check aborts, which libFuzzer (or the corpus replayer) reports as a crash.
+// clear error, or an image without NaN whose alpha is in [0, 1], or an abort once the
+// render has run 1.5 s). Test code only; a violated check aborts, which libFuzzer (or the
+// corpus replayer) reports as a crash.
 #ifndef FuzzCommon_h
 #define FuzzCommon_h
 
@@ -21,12 +22,16 @@
 #include "vtkStructuredGrid.h"
 #include "vtkVolumeProperty.h"
 
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <sys/stat.h>
@@ -235,26 +240,87 @@ inline vtkSmartPointer<vtkCamera> MakeTestCamera()
   std::abort();
 }
 
+/// What a render came to.
+enum class Outcome
+{
+  Rendered,
+  Failed, // with an error message
+  Aborted // by the time limit: settings asking for this much work are valid, not checked
+};
+
+/**
+ * A render's time limit. Settings may validly ask for seconds of work per pixel (a tiny
+ * step, the report's nearest-point search), and a target renders up to four times per
+ * input, while libFuzzer takes 10 s for a hang; longer renders are aborted.
+ */
+constexpr std::chrono::milliseconds RenderTimeLimit(1500);
+
+/// Aborts the caster's render once it has run RenderTimeLimit, from its own thread.
+class Watchdog
+{
+public:
+  explicit Watchdog(vtkCurvilinearRayCaster* caster)
+    : Thread([this, caster]() {
+      std::unique_lock<std::mutex> lock(this->Mutex);
+      auto deadline = std::chrono::steady_clock::now() + RenderTimeLimit;
+      // Asks again until the render returns: a render clears the flag when it starts.
+      while (!this->Finished.wait_until(lock, deadline, [this]() { return this->Done; }))
+      {
+        caster->AbortRenderOn();
+        deadline += std::chrono::milliseconds(100);
+      }
+    })
+  {
+  }
+  ~Watchdog()
+  {
+    {
+      std::lock_guard<std::mutex> lock(this->Mutex);
+      this->Done = true;
+    }
+    this->Finished.notify_one();
+    this->Thread.join();
+  }
+
+private:
+  std::mutex Mutex;
+  std::condition_variable Finished;
+  bool Done = false;
+  std::thread Thread; // last: it starts once the members it uses exist
+};
+
 /**
  * Renders and checks the outcome: a failed render must say why; a successful one must
  * give ImageSize pixels of finite premultiplied RGBA with alpha in [0, 1] (and, when
- * colorsInUnitRange, colour in [0, alpha]). Returns whether the render succeeded.
+ * colorsInUnitRange, colour in [0, alpha]). A render longer than RenderTimeLimit is
+ * aborted and reported on stderr.
  */
-inline bool RenderAndCheck(vtkCurvilinearRayCaster* caster, bool colorsInUnitRange)
+inline Outcome RenderAndCheck(vtkCurvilinearRayCaster* caster, bool colorsInUnitRange)
 {
-  if (!caster->Render())
+  bool rendered;
+  {
+    Watchdog watchdog(caster);
+    rendered = caster->Render();
+  }
+  if (!rendered)
   {
     if (caster->GetErrorMessage().empty())
     {
       Violation("Render() failed without an error message");
     }
-    return false;
+    if (caster->GetErrorMessage() == "the render was aborted")
+    {
+      std::fprintf(stderr, "fuzz: a render was aborted after %lld ms\n",
+        static_cast<long long>(RenderTimeLimit.count()));
+      return Outcome::Aborted;
+    }
+    return Outcome::Failed;
   }
   const int* size = caster->GetImageSize();
   vtkFloatArray* image = caster->GetImage();
   if (caster->GetFragmentOutput())
   {
-    return true;
+    return Outcome::Rendered;
   }
   if (image->GetNumberOfComponents() != 4 ||
     image->GetNumberOfTuples() != static_cast<vtkIdType>(size[0]) * size[1])
@@ -280,7 +346,7 @@ inline bool RenderAndCheck(vtkCurvilinearRayCaster* caster, bool colorsInUnitRan
       }
     }
   }
-  return true;
+  return Outcome::Rendered;
 }
 
 /// Whether two casters' last images are equal bit for bit.

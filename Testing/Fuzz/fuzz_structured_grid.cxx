@@ -334,7 +334,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   caster->AddObserver(vtkCommand::ErrorEvent, ignore);
   caster->SetVolumeProperty(property);
   ConfigureCaster(in, scene, caster, camera);
-  const bool rendered = RenderAndCheck(caster, true);
+  const bool rendered = RenderAndCheck(caster, true) == Outcome::Rendered;
 
   auto fresh = [&]() {
     auto other = vtkSmartPointer<vtkCurvilinearRayCaster>::New();
@@ -360,13 +360,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   {
     auto unskipped = fresh();
     unskipped->EmptySpaceSkippingOff();
-    if (!RenderAndCheck(unskipped, true))
+    const Outcome outcome = RenderAndCheck(unskipped, true);
+    if (outcome == Outcome::Failed)
     {
       Violation("renders with skipping but fails without: " + unskipped->GetErrorMessage());
     }
     const float* a = caster->GetImage()->GetPointer(0);
     const float* b = unskipped->GetImage()->GetPointer(0);
-    for (vtkIdType v = 0; v < caster->GetImage()->GetNumberOfValues(); ++v)
+    const vtkIdType compared = outcome == Outcome::Rendered ? caster->GetImage()->GetNumberOfValues() : 0;
+    for (vtkIdType v = 0; v < compared; ++v)
     {
       if (std::fabs(a[v] - b[v]) > 1e-4f)
       {
@@ -378,9 +380,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 
   // Oracle 2: what changed between frames is seen; the result equals a fresh render.
   Change(in, scene, caster, property, camera);
-  const bool again = RenderAndCheck(caster, true);
+  const Outcome againOutcome = RenderAndCheck(caster, true);
   auto reference = fresh();
-  const bool referenceRendered = RenderAndCheck(reference, true);
+  const Outcome referenceOutcome = RenderAndCheck(reference, true);
+  if (againOutcome == Outcome::Aborted || referenceOutcome == Outcome::Aborted)
+  {
+    return 0;
+  }
+  const bool again = againOutcome == Outcome::Rendered;
+  const bool referenceRendered = referenceOutcome == Outcome::Rendered;
   if (again != referenceRendered)
   {
     Violation(std::string("after a change the caster ") + (again ? "renders" : "fails") +

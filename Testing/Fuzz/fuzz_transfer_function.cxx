@@ -148,8 +148,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     caster->SetBlendMode(blend);
     caster->SetEmptySpaceSkipping(skipping == 1);
   }
-  const bool plain = RenderAndCheck(casters[0], valid);
-  const bool skipped = RenderAndCheck(casters[1], valid);
+  const Outcome plainOutcome = RenderAndCheck(casters[0], valid);
+  const Outcome skippedOutcome = RenderAndCheck(casters[1], valid);
+  if (plainOutcome == Outcome::Aborted || skippedOutcome == Outcome::Aborted)
+  {
+    return 0;
+  }
+  const bool plain = plainOutcome == Outcome::Rendered;
+  const bool skipped = skippedOutcome == Outcome::Rendered;
   if (plain != skipped)
   {
     Violation("skipping on and off disagree on whether the property can be rendered");

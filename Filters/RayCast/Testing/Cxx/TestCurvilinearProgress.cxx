@@ -1,10 +1,16 @@
 // Long renders report progress (vtkCommand::ProgressEvent with the fraction done, rising
 // to 1) and can be aborted from an observer; an aborted frame is not kept, so the next
-// render is complete and equals an uninterrupted one.
+// render is complete and equals an uninterrupted one. A frame of one very slow ray (so no
+// progress event before its end) is aborted from another thread; left alone, that frame
+// takes tens of seconds (over ten measured), so it stops only if rays read the flag.
 #include "TerrainScene.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+
+#include <atomic>
+#include <chrono>
+#include <thread>
 
 using namespace curvilinear_test;
 
@@ -64,5 +70,28 @@ int TestCurvilinearProgress(int, char*[])
   Compare(RenderImage(caster), complete, rmse, largest);
   ok &= Expect(!caster->GetStatistics().Cached && largest == 0.0,
     "the next render is complete, not the aborted one");
+
+  // One ray of a few hundred thousand samples, all taken (no skipping, no opacity), each
+  // compared with every one of the grid's 116,513 points.
+  vtkNew<vtkCurvilinearRayCaster> slow;
+  scene.Configure(slow, 1);
+  slow->EmptySpaceSkippingOff();
+  slow->SetLocatorStrategy(vtkCurvilinearRayCaster::EXHAUSTIVE);
+  slow->SetSampleDistance(scene.Grid->GetLength() / 0.9e6);
+  slow->SetVolumeProperty(MakeProperty({ { 0.0, 1.0, 1.0, 1.0 } }, { { 0.0, 0.0 } }, 100.0));
+  std::atomic<bool> returned{ false };
+  // Keeps asking, as a render clears the flag when it starts.
+  std::thread watchdog([&]() {
+    while (!returned)
+    {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      slow->AbortRenderOn();
+    }
+  });
+  const bool slowRendered = slow->Render();
+  returned = true;
+  watchdog.join();
+  ok &= Expect(!slowRendered && slow->GetErrorMessage() == "the render was aborted",
+    "another thread aborts a frame of one slow ray: " + slow->GetErrorMessage());
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
