@@ -3,7 +3,9 @@
 
 #include "vtkColorTransferFunction.h"
 #include "vtkDiscretizableColorTransferFunction.h"
+#include "vtkLookupTable.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkSmartPointer.h"
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
@@ -94,6 +96,37 @@ void SampleCIEDE2000(vtkColorTransferFunction* color, std::vector<double>& x, st
       y.push_back({ ClampUnit(rgb[0]), ClampUnit(rgb[1]), ClampUnit(rgb[2]) });
     }
   }
+}
+
+/**
+ * The lookup table vtkDiscretizableColorTransferFunction::Build makes of a discretized
+ * CIEDE2000 function (NumberOfValues colours at GetTable's evenly spaced scalars, in 8
+ * bits), with the colours from SampleCIEDE2000: VTK fills it with one GetTable call, which
+ * searches the colour path again for every entry of a segment whose end colours are nearly
+ * equal (over 30 s for 256 entries). For a linear scale without indexed lookup only.
+ */
+vtkSmartPointer<vtkLookupTable> DiscretizeCIEDE2000(vtkDiscretizableColorTransferFunction* color)
+{
+  std::vector<double> x;
+  std::vector<Color3> y;
+  SampleCIEDE2000(color, x, y);
+  PiecewiseLinear<3> path;
+  path.Set(x, y, true);
+  double range[2];
+  color->GetRange(range);
+  const int values = color->GetNumberOfValues();
+  auto table = vtkSmartPointer<vtkLookupTable>::New();
+  table->SetRange(range);
+  table->SetNumberOfTableValues(values);
+  for (int n = 0; n < values; ++n)
+  {
+    const double s = values > 1 ? range[0] + (range[1] - range[0]) * n / (values - 1)
+                                : 0.5 * (range[0] + range[1]);
+    const Color3 rgb = path.Evaluate(s);
+    table->SetTableValue(n, rgb[0], rgb[1], rgb[2], 1.0);
+  }
+  table->BuildSpecialColors();
+  return table;
 }
 } // namespace
 
@@ -204,14 +237,18 @@ std::string TransferFunction::SetColor(vtkColorTransferFunction* color)
     color->GetRange(range);
     auto* discretizable = vtkDiscretizableColorTransferFunction::SafeDownCast(color);
     const bool discretized = discretizable && discretizable->GetDiscretize();
-    const bool tabulate =
-      !color->GetIndexedLookup() && color->GetScale() == VTK_CTF_LINEAR && !discretized;
-    if (ciede2000 && !tabulate && !discretized)
+    const bool indexed = color->GetIndexedLookup();
+    const bool tabulate = !indexed && color->GetScale() == VTK_CTF_LINEAR && !discretized;
+    if (ciede2000 && (color->GetScale() != VTK_CTF_LINEAR || (indexed && !discretized)))
     {
       return "the colour transfer function uses the CIEDE2000 colour space with a "
              "logarithmic scale or indexed lookup, which VTK evaluates at 0.15 s per value; "
              "use a linear scale, or another colour space";
     }
+    // A discretized (not indexed) map is its lookup table; VTK's own build of it can take
+    // minutes in CIEDE2000, so that one is built here.
+    const vtkSmartPointer<vtkLookupTable> discrete =
+      ciede2000 && discretized && !indexed ? DiscretizeCIEDE2000(discretizable) : nullptr;
     if (ciede2000 && tabulate)
     {
       SampleCIEDE2000(color, x, y);
@@ -227,7 +264,11 @@ std::string TransferFunction::SetColor(vtkColorTransferFunction* color)
       {
         const double s = range[0] + (range[1] - range[0]) * n / (SampledNodes - 1);
         double* rgb = table.data() + 3 * n;
-        if (!tabulate)
+        if (discrete)
+        {
+          discrete->GetColor(s, rgb);
+        }
+        else if (!tabulate)
         {
           color->GetColor(s, rgb);
         }

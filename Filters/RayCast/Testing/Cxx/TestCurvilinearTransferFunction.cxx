@@ -2,13 +2,16 @@
 // in every colour space (with a midpoint and sharpness edit) the copy follows VTK's own
 // table; CIEDE2000 functions with nearly equal neighbouring colours, on which VTK's path
 // search takes 0.13 s per value, are copied in a bounded time and stay within the tolerance
-// that the copy documents; the CIEDE2000 cases VTK cannot evaluate safely are refused by
-// name (Testing/Fuzz/README.md, finding 22).
+// that the copy documents, discretized too (without VTK's table build, which takes minutes
+// for them); the CIEDE2000 cases VTK cannot evaluate safely are refused by name
+// (Testing/Fuzz/README.md, finding 22).
 #include "CurvilinearTestUtilities.h"
 #include "vtkCurvilinearTransferFunction.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkDiscretizableColorTransferFunction.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
 
 #include <algorithm>
 #include <cmath>
@@ -37,6 +40,43 @@ double DifferenceFromVTK(vtkColorTransferFunction* color, const TransferFunction
     for (int c = 0; c < 3; ++c)
     {
       largest = std::max(largest, std::fabs(rgb[c] - table[3 * n + c]));
+    }
+  }
+  return largest;
+}
+
+/// Counts VTK's builds of its lookup table, the step that takes minutes in CIEDE2000.
+class CountingDiscretizableFunction : public vtkDiscretizableColorTransferFunction
+{
+public:
+  static CountingDiscretizableFunction* New();
+  vtkTypeMacro(CountingDiscretizableFunction, vtkDiscretizableColorTransferFunction);
+  void Build() override
+  {
+    ++this->Builds;
+    this->Superclass::Build();
+  }
+  int Builds = 0;
+};
+vtkStandardNewMacro(CountingDiscretizableFunction);
+
+/// Largest difference between the copy and VTK's GetColor at the copy's 4096 sample
+/// scalars, where a discretized map is taken (between them the copy is linear).
+double DifferenceFromDiscretized(vtkDiscretizableColorTransferFunction* color, const TransferFunction& copy)
+{
+  constexpr int Samples = 4096;
+  double range[2];
+  color->GetRange(range);
+  double largest = 0.0;
+  for (int n = 0; n < Samples; ++n)
+  {
+    const double s = range[0] + (range[1] - range[0]) * n / (Samples - 1);
+    double rgb[3];
+    color->GetColor(s, rgb);
+    const auto ours = copy.Color.Evaluate(s);
+    for (int c = 0; c < 3; ++c)
+    {
+      largest = std::max(largest, std::fabs(ours[c] - rgb[c]));
     }
   }
   return largest;
@@ -84,6 +124,62 @@ bool TestCIEDE2000()
             << "\n";
   ok &= Expect(difference < 0.05, "close CIEDE2000 colours stay within 0.05 of VTK's");
 
+  // Discretized: VTK's table of 8-bit colours, rebuilt from the copy's CIEDE2000 path (VTK
+  // builds it with GetTable, which takes minutes for close colours). Against VTK's own
+  // on colours far apart: the path within 1/255, so the 8-bit entries within 2/255.
+  for (const int values : { 1, 7, 256 })
+  {
+    vtkNew<vtkDiscretizableColorTransferFunction> discrete;
+    discrete->SetColorSpace(VTK_CTF_LAB_CIEDE2000);
+    discrete->AddRGBPoint(-1.0, 0.1, 0.2, 0.9);
+    discrete->AddRGBPoint(0.5, 0.9, 0.9, 0.1);
+    discrete->AddRGBPoint(2.0, 0.8, 0.1, 0.1);
+    discrete->DiscretizeOn();
+    discrete->SetNumberOfValues(values);
+    TransferFunction discreteCopy;
+    const std::string error = discreteCopy.SetColor(discrete);
+    const double discreteDifference = error.empty() ? DifferenceFromDiscretized(discrete, discreteCopy) : HUGE_VAL;
+    std::cout << "CIEDE2000 discretized to " << values << " values: largest difference from VTK's "
+              << discreteDifference << " " << error << "\n";
+    ok &= Expect(discreteDifference <= 2.0 / 255.0 + 1e-12,
+      "a discretized CIEDE2000 function follows VTK's lookup table");
+  }
+  // The close colours discretized: accepted at once. Entry n of the 256 is the path's
+  // colour at 3 n / 255, which lies in the entry's own bin (3 n / 256 to 3 (n + 1) / 256),
+  // so at any scalar the discretized colour differs from the path by no more than the
+  // path moves within one bin width, plus 8-bit rounding.
+  vtkNew<CountingDiscretizableFunction> closeDiscrete;
+  closeDiscrete->DeepCopy(close);
+  closeDiscrete->DiscretizeOn();
+  closeDiscrete->SetNumberOfValues(256);
+  TransferFunction closeDiscreteCopy;
+  ok &= Expect(closeDiscreteCopy.SetColor(closeDiscrete).empty() && closeDiscrete->Builds == 0,
+    "close discretized CIEDE2000 colours are accepted without VTK's table build");
+  const double bin = 3.0 / 256.0;
+  int outside = 0;
+  for (int n = 0; n <= 300; ++n)
+  {
+    const double scalar = 3.0 * n / 300;
+    const auto discretized = closeDiscreteCopy.Color.Evaluate(scalar);
+    const auto path = copy.Color.Evaluate(scalar);
+    double moves[3] = { 0.0, 0.0, 0.0 };
+    for (int m = -64; m <= 64; ++m)
+    {
+      const auto near = copy.Color.Evaluate(scalar + bin * m / 64);
+      for (int c = 0; c < 3; ++c)
+      {
+        moves[c] = std::max(moves[c], std::fabs(near[c] - path[c]));
+      }
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      outside += std::fabs(discretized[c] - path[c]) > moves[c] + 0.5 / 255.0 + 1e-6;
+    }
+  }
+  std::cout << "CIEDE2000 discretized with close colours: " << outside
+            << " of 903 values farther from the path than it moves within a bin\n";
+  ok &= Expect(outside == 0, "close discretized CIEDE2000 colours follow the path");
+
   vtkNew<vtkColorTransferFunction> outOfRange;
   outOfRange->SetColorSpace(VTK_CTF_LAB_CIEDE2000);
   outOfRange->AddRGBPoint(0.0, 0.5, 0.5, 0.5);
@@ -103,6 +199,12 @@ bool TestCIEDE2000()
   std::cout << "logarithmic: " << scaleError << "\n";
   ok &= Expect(scaleError.find("logarithmic") != std::string::npos,
     "a logarithmic CIEDE2000 function is refused, naming the scale");
+  vtkNew<vtkDiscretizableColorTransferFunction> logarithmicDiscrete;
+  logarithmicDiscrete->DeepCopy(logarithmic);
+  logarithmicDiscrete->SetUseLogScale(1);
+  logarithmicDiscrete->DiscretizeOn();
+  ok &= Expect(copy.SetColor(logarithmicDiscrete) == scaleError,
+    "a logarithmic CIEDE2000 function is refused discretized too");
   return ok;
 }
 } // namespace
