@@ -144,16 +144,12 @@ def case_fortran(folder):
         baseline(image, "fortran_" + name)
 
 
-def case_steering(folder):
-    executable = os.environ.get("CVPLUME", "")
-    if not os.path.isfile(executable):
-        cv.skip("cvplume not built")
-    steering = os.path.join(folder, "steering.txt")
+def run_steered(command, steering):
+    """Runs cvplume with a steering file that pauses it after step 40, and changes the
+    file while it waits; returns its exit code and output."""
     with open(steering, "w") as f:
         f.write("# paused after step 40 until this file changes\npause_at_step = 40\n"
                 "pause_timeout = 60\n")
-    command = [executable, "--steps", str(STEPS), "--every", str(EVERY), "--size",
-               *map(str, SIZE), "--output", folder, "--steering", steering]
     process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                text=True)
     lines, start = [], time.time()
@@ -167,9 +163,27 @@ def case_steering(folder):
             process.kill()
             break
     process.wait(timeout=30)
-    output = "".join(lines)
+    return process.returncode, "".join(lines)
+
+
+def case_steering(folder):
+    executable = os.environ.get("CVPLUME", "")
+    if not os.path.isfile(executable):
+        cv.skip("cvplume not built")
+    steering = os.path.join(folder, "steering.txt")
+    command = [executable, "--steps", str(STEPS), "--every", str(EVERY), "--size",
+               *map(str, SIZE), "--output", folder, "--steering", steering]
+    # As cv.run_with_display: Xvfb now and then refuses a connection, on which VTK aborts
+    # the process ("bad X server connection"); up to three runs in all.
+    for attempt in range(3):
+        if attempt:
+            print("cvplume could not connect to the X server; once more", flush=True)
+            time.sleep(2.0)
+        returncode, output = run_steered(command, steering)
+        if returncode == 0 or "bad X server connection" not in output:
+            break
     print(output[-3000:], flush=True)
-    cv.check(process.returncode == 0, f"cvplume failed ({process.returncode})")
+    cv.check(returncode == 0, f"cvplume failed ({returncode})")
     cv.check("steering: paused after step 40" in output, "the run did not pause")
     cv.check("steering: after step 40 emission_rate 1 -> 3" in output,
              "the simulation did not take the new emission rate after step 40")
