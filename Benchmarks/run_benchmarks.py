@@ -630,7 +630,7 @@ class Benchmark:
         terrain = scenes.terrain_scene(self.build, self.work, scenes.EXAMPLE_DIMENSIONS,
                                        name="terrain", title="terrain plume 67 x 47 x 37 (example)")
         work_list = [(terrain, plan.sizes)]
-        for name in scenes.PLOT3D:
+        for name in scenes.plot3d_data.DATASETS:
             if name in scenes.available_plot3d():
                 work_list.append((scenes.plot3d_scene(name), plan.sizes))
             else:

@@ -9,9 +9,11 @@ into the work folder, once.
 import json
 import os
 import subprocess
+import sys
 from dataclasses import dataclass
 
-import numpy as np
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Testing", "Python"))
+import plot3d_data  # noqa: E402  (the real datasets and their view, shared with the tests)
 
 SHARED_DATA = os.environ.get("CURVILINEAR_SHARED_DATA", "/work/shared/data")
 BACKGROUND = [0.08, 0.08, 0.12]
@@ -76,57 +78,28 @@ def terrain_scene(build, work, dimensions, name=None, title=None):
                  large=nx * ny * nz > 4_000_000, cells=(nx - 1) * (ny - 1) * (nz - 1))
 
 
-PLOT3D = {  # files and density range (../shared/data/README.md)
-    "bluntfin": ("bluntfinxyz.bin", "bluntfinq.bin", 0.193, 4.98),
-    "combustor": ("combxyz.bin", "combq.bin", 0.198, 0.710),
-}
-
-
 def plot3d_scene(name):
-    """A real PLOT3D dataset (density), framed and coloured as Testing/HardGrids/
-    test_real_data.py does it: an oblique perspective view of the whole bounding sphere and
-    an opacity ramp over the density range, transparent in its lowest tenth."""
-    from vtkmodules.vtkIOParallel import vtkMultiBlockPLOT3DReader
-
-    xyz_name, q_name, low, high = PLOT3D[name]
-    folder = os.path.join(SHARED_DATA, name)
-    xyz, q = os.path.join(folder, xyz_name), os.path.join(folder, q_name)
-    reader = vtkMultiBlockPLOT3DReader()
-    reader.SetXYZFileName(xyz)
-    reader.SetQFileName(q)
-    reader.SetByteOrderToBigEndian()
-    reader.SetScalarFunctionNumber(100)
-    reader.Update()
-    grid = reader.GetOutput().GetBlock(0)
-    bounds = np.array(grid.GetBounds()).reshape(3, 2)
-    centre, radius = bounds.mean(axis=1), 0.5 * np.linalg.norm(np.ptp(bounds, axis=1))
-    direction = np.array([1.0, -1.2, 0.9])
-    direction /= np.linalg.norm(direction)
-    distance = 1.15 * radius / np.sin(np.radians(15.0))
-    span = high - low
+    """A real PLOT3D dataset (density) in the view the tests take of it
+    (Testing/Python/plot3d_data.py)."""
+    xyz, q = plot3d_data.files(name, SHARED_DATA)
+    grid = plot3d_data.read_density(xyz, q)
+    centre, radius = plot3d_data.bounding_sphere(grid)
     base = {
         "version": 1,
         "data": {"plot3d": {"xyz": xyz, "q": q, "function": 100}, "array": "Density",
                  "association": "point"},
         "image": {"size": [128, 128], "background": BACKGROUND},
-        "camera": {"position": (centre + distance * direction).tolist(),
-                   "focal_point": centre.tolist(), "view_up": [0.0, 0.0, 1.0],
-                   "view_angle": 30.0, "parallel_projection": False, "parallel_scale": 1.0},
-        "transfer_function": {
-            "color": [[low, 0.1, 0.3, 1.0], [low + 0.5 * span, 0.2, 1.0, 0.3], [high, 1.0, 0.4, 0.1]],
-            "opacity": [[low, 0.0], [low + 0.1 * span, 0.0], [high, 0.8]],
-            "unit_distance": radius / 10},
+        "camera": {**plot3d_data.camera(centre, radius, *plot3d_data.OBLIQUE),
+                   "parallel_projection": False, "parallel_scale": 1.0},
+        "transfer_function": plot3d_data.field_transfer(name, radius),
     }
     return Scene(name, name, grid.GetNumberOfPoints(), base, cells=grid.GetNumberOfCells())
 
 
 def available_plot3d():
     """The real datasets present in SHARED_DATA (the benchmark reports missing ones)."""
-    present = []
-    for name, (xyz, q, _, _) in PLOT3D.items():
-        if all(os.path.isfile(os.path.join(SHARED_DATA, name, f)) for f in (xyz, q)):
-            present.append(name)
-    return present
+    return [name for name in plot3d_data.DATASETS
+            if all(os.path.isfile(f) for f in plot3d_data.files(name, SHARED_DATA))]
 
 
 def write_scene(scene, size, shaded, folder):

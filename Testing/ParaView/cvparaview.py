@@ -14,6 +14,9 @@ import time
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
+import plot3d_data  # noqa: E402  (the real datasets and their view, shared with the benchmark)
+
 SKIP = 125
 PLUGIN = os.environ.get("CURVILINEAR_PLUGIN", "")
 SOURCE = os.environ.get("CURVILINEAR_SOURCE", "")
@@ -21,12 +24,6 @@ SHARED_DATA = os.environ.get("CURVILINEAR_SHARED_DATA", "")
 CVRENDER = os.environ.get("CVRENDER", "")
 BASELINES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "Data", "Baseline")
 TYPE = "Curvilinear Volume"
-
-# The PLOT3D datasets (README of the data folder): files and density range.
-PLOT3D = {
-    "bluntfin": ("bluntfinxyz.bin", "bluntfinq.bin", 0.193, 4.98),
-    "combustor": ("combxyz.bin", "combq.bin", 0.198, 0.710),
-}
 
 
 def run_with_display(command, env, timeout, name):
@@ -82,55 +79,28 @@ def terrain_scene():
 
 def plot3d_files(name):
     """(xyz, q) of a PLOT3D dataset; skips the test when they are missing."""
-    xyz_name, q_name, _, _ = PLOT3D[name]
-    folder = os.path.join(SHARED_DATA, name)
-    xyz, q = os.path.join(folder, xyz_name), os.path.join(folder, q_name)
+    xyz, q = plot3d_data.files(name, SHARED_DATA)
     if not (os.path.isfile(xyz) and os.path.isfile(q)):
-        skip(f"{name}: no data in {folder!r} (CURVILINEAR_SHARED_DATA)")
+        skip(f"{name}: no data in {os.path.dirname(xyz)!r} (CURVILINEAR_SHARED_DATA)")
     return xyz, q
 
 
 def read_plot3d(name):
-    """The dataset's single grid, with the density array named "Density" (as ParaView's
-    PLOT3D reader names it)."""
-    from vtkmodules.vtkIOParallel import vtkMultiBlockPLOT3DReader
-    from vtkmodules.vtkParallelCore import vtkDummyController
-    xyz, q = plot3d_files(name)
-    reader = vtkMultiBlockPLOT3DReader()
-    # This process alone reads (the reader would otherwise read collectively with the
-    # global MPI controller, and wait for ranks that do not take part).
-    reader.SetController(vtkDummyController())
-    reader.SetXYZFileName(xyz)
-    reader.SetQFileName(q)
-    reader.SetByteOrderToBigEndian()
-    reader.SetScalarFunctionNumber(100)
-    reader.Update()
-    return reader.GetOutput().GetBlock(0)
+    """The dataset's single grid, with the density array named "Density"."""
+    return plot3d_data.read_density(*plot3d_files(name))
 
 
 def plot3d_scene(name):
-    """A scene of a PLOT3D dataset: the whole grid seen obliquely, density through a
-    transfer function spanning its range (as Testing/HardGrids/test_real_data.py)."""
+    """A scene of a PLOT3D dataset in the view the other tests and the benchmark take of
+    it (Testing/Python/plot3d_data.py)."""
     xyz, q = plot3d_files(name)
-    _, _, low, high = PLOT3D[name]
-    bounds = np.array(read_plot3d(name).GetBounds()).reshape(3, 2)
-    centre, radius = bounds.mean(axis=1), 0.5 * np.linalg.norm(np.ptp(bounds, axis=1))
-    direction = np.array([1.0, -1.2, 0.9])
-    direction /= np.linalg.norm(direction)
-    distance = 1.15 * radius / np.sin(np.radians(15.0))
-    span = high - low
+    centre, radius = plot3d_data.bounding_sphere(read_plot3d(name))
     return {
         "version": 1,
         "data": {"plot3d": {"xyz": xyz, "q": q, "function": 100}, "array": "Density"},
         "image": {"size": [300, 300], "background": [0.08, 0.08, 0.12]},
-        "camera": {"position": (centre + distance * direction).tolist(),
-                   "focal_point": centre.tolist(), "view_up": [0.0, 0.0, 1.0],
-                   "view_angle": 30.0},
-        "transfer_function": {
-            "color": [[low, 0.1, 0.3, 1.0], [low + 0.5 * span, 0.2, 1.0, 0.3],
-                      [high, 1.0, 0.4, 0.1]],
-            "opacity": [[low, 0.0], [low + 0.1 * span, 0.0], [high, 0.8]],
-            "unit_distance": radius / 10},
+        "camera": plot3d_data.camera(centre, radius, *plot3d_data.OBLIQUE),
+        "transfer_function": plot3d_data.field_transfer(name, radius),
     }
 
 
