@@ -78,10 +78,14 @@ public:
   }
   void Reduce() {}
 
-  /// Whether the abort flag is set; a pixel that sees it is left unfinished.
-  bool AbortRequested()
+  /**
+   * Whether the abort flag is set; a pixel that sees it is left unfinished, and so is the
+   * frame. Relaxed: the flag only asks to stop; nothing is published through it.
+   */
+  bool SeesAbort()
   {
-    const bool abort = this->Settings.Abort && this->Settings.Abort->load(std::memory_order_relaxed);
+    const bool abort =
+      this->Settings.Abort && this->Settings.Abort->load(std::memory_order_relaxed);
     if (abort)
     {
       this->Unfinished = true;
@@ -162,7 +166,7 @@ private:
     const std::size_t pixel = static_cast<std::size_t>(j) * camera.Width + i;
     float* rgba = this->Image + 4 * pixel;
     rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0f;
-    if (this->AbortRequested())
+    if (this->SeesAbort())
     {
       return;
     }
@@ -206,8 +210,10 @@ private:
         result.Reset(this->Settings.Blend);
       }
       const bool opaque = scratch.Marchers[stretch.Block]->March(ray, interval, result);
-      if (opaque && this->AbortRequested())
+      if (result.Aborted)
       {
+        // Told by the marcher, not read again: the flag may have been cleared since.
+        this->Unfinished = true;
         return;
       }
       if (this->KeepFragments)
@@ -275,12 +281,12 @@ FrameCounters RenderFrame(const std::vector<const BlockTracer*>& blocks,
   const int tiles = renderer.NumberOfTiles();
   const int band = std::max(1, tiles / 20);
   int last = 0;
-  while (last < tiles && !renderer.IsUnfinished())
+  while (last < tiles)
   {
     const int first = last;
     last = std::min(tiles, first + band);
     vtkSMPTools::For(first, last, 1, renderer);
-    if (!progress(static_cast<double>(last) / tiles))
+    if (renderer.IsUnfinished() || !progress(static_cast<double>(last) / tiles))
     {
       break;
     }

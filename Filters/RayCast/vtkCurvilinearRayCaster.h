@@ -229,8 +229,10 @@ public:
    * reports the fraction done, as a double*, about twenty times per frame), or from any
    * other thread, e.g. a watchdog or a user interface; the render threads read it at every
    * pixel and every few hundred samples of a ray, so even a frame of a few very slow rays
-   * stops promptly. Render() then returns false with the message "the render was
-   * aborted". Cleared when a render starts. Setting it does not modify the caster.
+   * stops promptly. A frame that stopped before its last pixel makes Render() return
+   * false with the message "the render was aborted", and clears the flag; set after the
+   * last pixel read it, the flag leaves the frame complete and stays set until the next
+   * render, which clears it when it starts. Setting it does not modify the caster.
    */
   void SetAbortRender(bool abort) { this->AbortRender.store(abort); }
   bool GetAbortRender() const { return this->AbortRender.load(); }

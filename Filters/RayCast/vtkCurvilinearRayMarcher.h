@@ -75,11 +75,13 @@ struct Accumulator
   double Alpha = 0.0;
   double Extreme = 0.0;
   bool HasExtreme = false;
+  bool Aborted = false; // the frame's abort flag stopped this ray: the values are partial
 
   void Reset(BlendMode blend)
   {
     this->Color[0] = this->Color[1] = this->Color[2] = this->Alpha = 0.0;
     this->HasExtreme = false;
+    this->Aborted = false;
     this->Extreme = blend == BlendMode::MinimumIntensity ? HUGE_VAL : -HUGE_VAL;
   }
 
@@ -128,8 +130,8 @@ public:
   /**
    * Samples one stretch of a ray (origin, unit direction, in the grid's local
    * coordinates) where it overlaps spans (sorted, disjoint), compositing into result.
-   * Returns true when the ray is opaque enough to stop, or the frame is being aborted
-   * (AbortRequested()).
+   * Returns true when the ray is opaque enough to stop, or when the frame's abort flag
+   * is set (then result.Aborted is set too).
    */
   bool March(const Vec3& origin, const Vec3& direction, const RayInterval& interval,
     const std::vector<Span>& spans, Accumulator& result)
@@ -154,6 +156,7 @@ public:
       {
         if ((m - m0) % AbortPollSamples == 0 && this->AbortRequested())
         {
+          result.Aborted = true;
           return true;
         }
         if (this->Sample(origin + (interval.T0 + (m + 0.5) * h) * direction, result))
@@ -165,12 +168,13 @@ public:
     return false;
   }
 
+private:
+  /// Relaxed: the flag only asks to stop; nothing is published through it.
   bool AbortRequested() const
   {
     return this->Settings.Abort && this->Settings.Abort->load(std::memory_order_relaxed);
   }
 
-private:
   /// Takes one sample; returns true when the ray is opaque enough to stop.
   bool Sample(const Vec3& p, Accumulator& result)
   {

@@ -245,7 +245,7 @@ enum class Outcome
 {
   Rendered,
   Failed, // with an error message
-  Aborted // by the time limit: settings asking for this much work are valid, not checked
+  Aborted // by the time limit (and by nothing else): valid settings asking for much work
 };
 
 /**
@@ -267,6 +267,7 @@ public:
       while (!this->Finished.wait_until(lock, deadline, [this]() { return this->Done; }))
       {
         caster->AbortRenderOn();
+        this->Fired = true;
         deadline += std::chrono::milliseconds(100);
       }
     })
@@ -274,18 +275,29 @@ public:
   }
   ~Watchdog()
   {
+    if (this->Thread.joinable())
+    {
+      this->Stop();
+    }
+  }
+
+  /// Ends the watch once the render has returned; returns whether it asked for an abort.
+  bool Stop()
+  {
     {
       std::lock_guard<std::mutex> lock(this->Mutex);
       this->Done = true;
     }
     this->Finished.notify_one();
     this->Thread.join();
+    return this->Fired;
   }
 
 private:
   std::mutex Mutex;
   std::condition_variable Finished;
   bool Done = false;
+  bool Fired = false;
   std::thread Thread; // last: it starts once the members it uses exist
 };
 
@@ -297,11 +309,10 @@ private:
  */
 inline Outcome RenderAndCheck(vtkCurvilinearRayCaster* caster, bool colorsInUnitRange)
 {
-  bool rendered;
-  {
-    Watchdog watchdog(caster);
-    rendered = caster->Render();
-  }
+  const auto start = std::chrono::steady_clock::now();
+  Watchdog watchdog(caster);
+  const bool rendered = caster->Render();
+  const bool timedOut = watchdog.Stop();
   if (!rendered)
   {
     if (caster->GetErrorMessage().empty())
@@ -310,8 +321,12 @@ inline Outcome RenderAndCheck(vtkCurvilinearRayCaster* caster, bool colorsInUnit
     }
     if (caster->GetErrorMessage() == "the render was aborted")
     {
-      std::fprintf(stderr, "fuzz: a render was aborted after %lld ms\n",
-        static_cast<long long>(RenderTimeLimit.count()));
+      if (!timedOut)
+      {
+        Violation("the render was aborted, but nobody asked it to");
+      }
+      const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+      std::fprintf(stderr, "fuzz: a render was aborted after %.2f s\n", took.count());
       return Outcome::Aborted;
     }
     return Outcome::Failed;

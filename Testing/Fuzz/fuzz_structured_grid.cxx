@@ -367,7 +367,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     }
     const float* a = caster->GetImage()->GetPointer(0);
     const float* b = unskipped->GetImage()->GetPointer(0);
-    const vtkIdType compared = outcome == Outcome::Rendered ? caster->GetImage()->GetNumberOfValues() : 0;
+    const vtkIdType compared =
+      outcome == Outcome::Rendered ? caster->GetImage()->GetNumberOfValues() : 0;
     for (vtkIdType v = 0; v < compared; ++v)
     {
       if (std::fabs(a[v] - b[v]) > 1e-4f)
