@@ -103,7 +103,8 @@ void SampleCIEDE2000(vtkColorTransferFunction* color, std::vector<double>& x, st
  * CIEDE2000 function (NumberOfValues colours at GetTable's evenly spaced scalars, in 8
  * bits), with the colours from SampleCIEDE2000: VTK fills it with one GetTable call, which
  * searches the colour path again for every entry of a segment whose end colours are nearly
- * equal (over 30 s for 256 entries). For a linear scale without indexed lookup only.
+ * equal (21 s for the 256 entries of TestCurvilinearTransferFunction's close colours). For
+ * a linear scale without indexed lookup only.
  */
 vtkSmartPointer<vtkLookupTable> DiscretizeCIEDE2000(vtkDiscretizableColorTransferFunction* color)
 {
@@ -114,11 +115,11 @@ vtkSmartPointer<vtkLookupTable> DiscretizeCIEDE2000(vtkDiscretizableColorTransfe
   path.Set(x, y, true);
   double range[2];
   color->GetRange(range);
-  const int values = color->GetNumberOfValues();
+  const vtkIdType values = color->GetNumberOfValues();
   auto table = vtkSmartPointer<vtkLookupTable>::New();
   table->SetRange(range);
   table->SetNumberOfTableValues(values);
-  for (int n = 0; n < values; ++n)
+  for (vtkIdType n = 0; n < values; ++n)
   {
     const double s = values > 1 ? range[0] + (range[1] - range[0]) * n / (values - 1)
                                 : 0.5 * (range[0] + range[1]);
@@ -239,7 +240,20 @@ std::string TransferFunction::SetColor(vtkColorTransferFunction* color)
     const bool discretized = discretizable && discretizable->GetDiscretize();
     const bool indexed = color->GetIndexedLookup();
     const bool tabulate = !indexed && color->GetScale() == VTK_CTF_LINEAR && !discretized;
-    if (ciede2000 && (color->GetScale() != VTK_CTF_LINEAR || (indexed && !discretized)))
+    // A discretized map's table has NumberOfValues entries: 8-bit RGB tells at most 2^24
+    // apart, VTK's build of a negative count ends the process (bad_array_new_length) and
+    // an empty table gives colours that are in no node.
+    constexpr vtkIdType MostValues = 1 << 24;
+    const vtkIdType values = discretized ? discretizable->GetNumberOfValues() : 1;
+    if (!(values >= 1 && values <= MostValues))
+    {
+      return "the discretized colour transfer function has NumberOfValues " +
+        std::to_string(values) + "; it must be 1 to " + std::to_string(MostValues);
+    }
+    // UseLogScale keeps the map's own lookup table logarithmic whatever its scale says.
+    const bool logarithmic = color->GetScale() != VTK_CTF_LINEAR ||
+      (discretizable && discretizable->GetUseLogScale());
+    if (ciede2000 && (logarithmic || (indexed && !discretized)))
     {
       return "the colour transfer function uses the CIEDE2000 colour space with a "
              "logarithmic scale or indexed lookup, which VTK evaluates at 0.15 s per value; "

@@ -100,7 +100,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     {
       auto discretized = vtkSmartPointer<vtkDiscretizableColorTransferFunction>::New();
       discretized->SetDiscretize(in.Flag());
-      discretized->SetNumberOfValues(1 + in.Pick(300));
+      discretized->SetNumberOfValues(in.Pick(303) - 2); // -2 to 300: 0 and below refused
       color = discretized;
     }
     else

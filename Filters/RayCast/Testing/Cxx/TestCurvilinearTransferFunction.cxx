@@ -2,8 +2,8 @@
 // in every colour space (with a midpoint and sharpness edit) the copy follows VTK's own
 // table; CIEDE2000 functions with nearly equal neighbouring colours, on which VTK's path
 // search takes 0.13 s per value, are copied in a bounded time and stay within the tolerance
-// that the copy documents, discretized too (without VTK's table build, which takes minutes
-// for them); the CIEDE2000 cases VTK cannot evaluate safely are refused by name
+// that the copy documents, discretized too (without VTK's table build, 21 s for the close
+// colours here); the CIEDE2000 cases VTK cannot evaluate safely are refused by name
 // (Testing/Fuzz/README.md, finding 22).
 #include "CurvilinearTestUtilities.h"
 #include "vtkCurvilinearTransferFunction.h"
@@ -45,7 +45,7 @@ double DifferenceFromVTK(vtkColorTransferFunction* color, const TransferFunction
   return largest;
 }
 
-/// Counts VTK's builds of its lookup table, the step that takes minutes in CIEDE2000.
+/// Counts VTK's builds of its lookup table, the step that takes 21 s for the close colours.
 class CountingDiscretizableFunction : public vtkDiscretizableColorTransferFunction
 {
 public:
@@ -62,7 +62,8 @@ vtkStandardNewMacro(CountingDiscretizableFunction);
 
 /// Largest difference between the copy and VTK's GetColor at the copy's 4096 sample
 /// scalars, where a discretized map is taken (between them the copy is linear).
-double DifferenceFromDiscretized(vtkDiscretizableColorTransferFunction* color, const TransferFunction& copy)
+double DifferenceFromDiscretized(
+  vtkDiscretizableColorTransferFunction* color, const TransferFunction& copy)
 {
   constexpr int Samples = 4096;
   double range[2];
@@ -125,7 +126,7 @@ bool TestCIEDE2000()
   ok &= Expect(difference < 0.05, "close CIEDE2000 colours stay within 0.05 of VTK's");
 
   // Discretized: VTK's table of 8-bit colours, rebuilt from the copy's CIEDE2000 path (VTK
-  // builds it with GetTable, which takes minutes for close colours). Against VTK's own
+  // builds it with GetTable, 21 s for the close colours below). Against VTK's own
   // on colours far apart: the path within 1/255, so the 8-bit entries within 2/255.
   for (const int values : { 1, 7, 256 })
   {
@@ -138,7 +139,8 @@ bool TestCIEDE2000()
     discrete->SetNumberOfValues(values);
     TransferFunction discreteCopy;
     const std::string error = discreteCopy.SetColor(discrete);
-    const double discreteDifference = error.empty() ? DifferenceFromDiscretized(discrete, discreteCopy) : HUGE_VAL;
+    const double discreteDifference =
+      error.empty() ? DifferenceFromDiscretized(discrete, discreteCopy) : HUGE_VAL;
     std::cout << "CIEDE2000 discretized to " << values << " values: largest difference from VTK's "
               << discreteDifference << " " << error << "\n";
     ok &= Expect(discreteDifference <= 2.0 / 255.0 + 1e-12,
@@ -179,6 +181,20 @@ bool TestCIEDE2000()
   std::cout << "CIEDE2000 discretized with close colours: " << outside
             << " of 903 values farther from the path than it moves within a bin\n";
   ok &= Expect(outside == 0, "close discretized CIEDE2000 colours follow the path");
+
+  // VTK's build of a negative count ends the process; an empty table has colours in no node.
+  for (const int values : { 0, -5 })
+  {
+    vtkNew<vtkDiscretizableColorTransferFunction> empty;
+    empty->AddRGBPoint(0.0, 1.0, 0.0, 0.0);
+    empty->AddRGBPoint(1.0, 0.0, 0.0, 1.0);
+    empty->DiscretizeOn();
+    empty->SetNumberOfValues(values);
+    const std::string error = copy.SetColor(empty);
+    std::cout << values << " values: " << error << "\n";
+    ok &= Expect(error.find("NumberOfValues " + std::to_string(values)) != std::string::npos,
+      "a discretized map with fewer than one value is refused by name");
+  }
 
   vtkNew<vtkColorTransferFunction> outOfRange;
   outOfRange->SetColorSpace(VTK_CTF_LAB_CIEDE2000);
