@@ -43,33 +43,34 @@ protected:
 vtkStandardNewMacro(NonDeferringDataParser);
 
 /**
- * The first two words (number of blocks, block size) of the header of a compressed
- * array whose encoded data start at `position` in `path`: header words of `wordSize`
- * bytes, base64 or raw, in the file's byte order. False if the file ends first.
+ * The first three words (number of blocks, block size, size of the last block when
+ * partial, else 0; all uncompressed) of the header of a compressed array whose encoded
+ * data start at `position` in `path`: header words of `wordSize` bytes, base64 or raw, in
+ * the file's byte order. False if the file ends first.
  */
 bool ReadBlockHeader(const std::string& path, long long position, bool base64, int wordSize,
-  bool bigEndian, unsigned long long words[2])
+  bool bigEndian, unsigned long long words[3])
 {
   std::ifstream file(path, std::ios::binary);
   file.seekg(position);
   unsigned char bytes[24] = { 0 };
   if (base64)
   {
-    unsigned char text[24];
-    if (!file.read(reinterpret_cast<char*>(text), 24))
+    unsigned char text[32];
+    if (!file.read(reinterpret_cast<char*>(text), 32))
     {
       return false;
     }
-    if (vtkBase64Utilities::DecodeSafely(text, 24, bytes, sizeof(bytes)) < 2u * wordSize)
+    if (vtkBase64Utilities::DecodeSafely(text, 32, bytes, sizeof(bytes)) < 3u * wordSize)
     {
       return false;
     }
   }
-  else if (!file.read(reinterpret_cast<char*>(bytes), 2 * wordSize))
+  else if (!file.read(reinterpret_cast<char*>(bytes), 3 * wordSize))
   {
     return false;
   }
-  for (int w = 0; w < 2; ++w)
+  for (int w = 0; w < 3; ++w)
   {
     words[w] = 0;
     for (int b = 0; b < wordSize; ++b)
@@ -149,11 +150,21 @@ int vtkCurvilinearXMLStructuredGridReader::ReadPiece(vtkXMLDataElement* ePiece)
     }
   }
   // Compressed arrays start with a header of block counts and sizes, which VTK allocates
-  // as it reads it: a header claiming billions of blocks is a hang. Its blocks must fit in
-  // what follows in the file.
+  // as it reads it: a header claiming billions of blocks is a hang, and VTK allocates each
+  // block's claimed uncompressed size. The blocks must fit in what follows in the file, and
+  // their uncompressed bytes in the array (at most 8 bytes per value of the piece).
   vtkXMLDataElement* root = this->XMLParser ? this->XMLParser->GetRootElement() : nullptr;
-  if (root && root->GetAttribute("compressor") && this->FileName)
+  int extent[6];
+  if (root && root->GetAttribute("compressor") && this->FileName &&
+    ePiece->GetVectorAttribute("Extent", 6, extent) == 6)
   {
+    double points = 1.0, cells = 1.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double span = static_cast<double>(extent[2 * a + 1]) - extent[2 * a];
+      points *= std::max(0.0, span + 1.0);
+      cells *= std::max(1.0, span);
+    }
     const char* headerType = root->GetAttribute("header_type");
     const int wordSize = headerType && std::string(headerType) == "UInt64" ? 8 : 4;
     const char* byteOrder = root->GetAttribute("byte_order");
@@ -196,16 +207,27 @@ int vtkCurvilinearXMLStructuredGridReader::ReadPiece(vtkXMLDataElement* ePiece)
         {
           continue;
         }
-        unsigned long long words[2] = { 0, 0 };
+        int components = 1;
+        array->GetScalarAttribute("NumberOfComponents", components);
+        const double arrayBytes =
+          8.0 * (std::string(section) == "CellData" ? cells : points) * std::max(1, components);
+        unsigned long long words[3] = { 0, 0, 0 };
         const double available = (fileSize - position) * (base64 ? 0.75 : 1.0);
-        if (!ReadBlockHeader(this->FileName, position, base64, wordSize, bigEndian, words) ||
-          static_cast<double>(words[0]) * wordSize > available ||
-          static_cast<double>(words[1]) > vtkCurvilinearRayCaster::GetMemoryLimit() / 4.0)
+        const bool read =
+          ReadBlockHeader(this->FileName, position, base64, wordSize, bigEndian, words);
+        const double uncompressed = words[0] == 0 ? 0.0
+                                                  : (static_cast<double>(words[0]) - 1.0) * words[1] +
+            static_cast<double>(words[2] ? words[2] : words[1]);
+        if (!read || static_cast<double>(words[0]) * wordSize > available ||
+          static_cast<double>(words[1]) > vtkCurvilinearRayCaster::GetMemoryLimit() / 4.0 ||
+          uncompressed > arrayBytes)
         {
           vtkErrorMacro("the compressed array '"
             << name << "' in the " << section << " claims " << words[0] << " blocks of "
-            << words[1] << " bytes, which the rest of the file ("
-            << std::max(0LL, fileSize - position) << " bytes) or the memory cannot hold");
+            << words[1] << " bytes (the last " << words[2]
+            << "), which the rest of the file (" << std::max(0LL, fileSize - position)
+            << " bytes), the array (at most " << arrayBytes
+            << " bytes) or the memory cannot hold");
           return 0;
         }
       }
@@ -214,22 +236,25 @@ int vtkCurvilinearXMLStructuredGridReader::ReadPiece(vtkXMLDataElement* ePiece)
   vtkXMLDataElement* ePoints = ePiece->FindNestedElementWithName("Points");
   vtkXMLDataElement* coordinates =
     ePoints && ePoints->GetNumberOfNestedElements() > 0 ? ePoints->GetNestedElement(0) : nullptr;
-  int components = 1;
-  if (coordinates && coordinates->GetScalarAttribute("NumberOfComponents", components) &&
-    components != 3)
+  if (coordinates)
   {
-    vtkErrorMacro("the Points array '" << (coordinates->GetAttribute("Name")
-                                             ? coordinates->GetAttribute("Name")
-                                             : "")
-                                       << "' has " << components
-                                       << " components; point coordinates need 3");
-    return 0;
-  }
-  if (coordinates && !coordinates->GetAttribute("NumberOfComponents"))
-  {
-    vtkErrorMacro("the Points array has no NumberOfComponents (1 by default); point "
-                  "coordinates need 3");
-    return 0;
+    // VTK reads an unparsable count ("/", "-") as no count, then copies the coordinates
+    // into an array it never allocated.
+    const char* declared = coordinates->GetAttribute("NumberOfComponents");
+    const char* name = coordinates->GetAttribute("Name");
+    int components = 0;
+    if (!declared)
+    {
+      vtkErrorMacro("the Points array has no NumberOfComponents (1 by default); point "
+                    "coordinates need 3");
+      return 0;
+    }
+    if (!coordinates->GetScalarAttribute("NumberOfComponents", components) || components != 3)
+    {
+      vtkErrorMacro("the Points array '" << (name ? name : "") << "' has NumberOfComponents '"
+                                         << declared << "'; point coordinates need 3");
+      return 0;
+    }
   }
   return this->Superclass::ReadPiece(ePiece);
 }
