@@ -62,6 +62,12 @@ def run_plume(folder, ranks=1, extra=(), program="CVPLUME", env=None):
     done = cv.run_with_display(mpi_prefix(ranks) + command, env, TIMEOUT_S,
                                os.path.basename(executable))
     print(done.stdout[-3000:], flush=True)
+    if done.returncode != 0:
+        # Every rank's errors, which the tail of the output below may not reach (the rank
+        # that failed first is not always the one that printed last).
+        errors = [line for line in (done.stdout + done.stderr).splitlines()
+                  if "ERR|" in line or "FATL|" in line or "exited on signal" in line]
+        print("\n".join(errors[:40]), flush=True)
     cv.check(done.returncode == 0, f"{os.path.basename(executable)} failed "
                                    f"({done.returncode}): {done.stderr[-3000:]}")
     return done.stdout + done.stderr
