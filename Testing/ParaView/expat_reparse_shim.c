@@ -3,7 +3,10 @@
    libexpat (2.5.0+deb12u2 and later) turns it on, and ParaView's own data movement
    between MPI ranks (geometry redistributed for ordered compositing, serialized as VTK
    XML) then fails with "not well-formed" / "junk after document element". Test support
-   only: it changes no parsing result, only when expat parses what it is given. */
+   only: it changes no parsing result, only when expat parses what it is given. Older
+   libexpat builds (2.5.0-1+deb12u1) have neither the deferral nor the function that turns
+   it off, so the function is looked up when first needed and the shim does nothing
+   without it. */
 #define _GNU_SOURCE
 #include <dlfcn.h>
 #include <expat.h>
@@ -12,12 +15,14 @@ typedef XML_Parser (*Create)(const XML_Char*);
 typedef XML_Parser (*CreateNS)(const XML_Char*, XML_Char);
 typedef XML_Parser (*CreateMM)(const XML_Char*, const XML_Memory_Handling_Suite*, const XML_Char*);
 typedef XML_Bool (*Reset)(XML_Parser, const XML_Char*);
+typedef XML_Bool (*SetDeferral)(XML_Parser, XML_Bool);
 
 static XML_Parser NoDeferral(XML_Parser parser)
 {
-  if (parser)
+  SetDeferral setDeferral = (SetDeferral)dlsym(RTLD_DEFAULT, "XML_SetReparseDeferralEnabled");
+  if (parser && setDeferral)
   {
-    XML_SetReparseDeferralEnabled(parser, XML_FALSE);
+    setDeferral(parser, XML_FALSE);
   }
   return parser;
 }
