@@ -37,10 +37,11 @@ done
 
 cd "$top/Benchmarks"
 run() {
-  xvfb-run -a -s "-screen 0 1280x1024x24" \
+  xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" \
     "$python" run_benchmarks.py --build "$build" --work "$work" --output "$output" "$@"
 }
-# xvfb-run now and then fails to start its server: one retry when it failed at once.
+# -noreset as in run-tests.sh. xvfb-run now and then fails to start its server: one retry
+# when it failed at once.
 started=$SECONDS
 if ! run "$@"; then
   if [ $((SECONDS - started)) -gt 60 ]; then

@@ -179,8 +179,9 @@ def case_steering(folder):
     steering = os.path.join(folder, "steering.txt")
     command = [executable, "--steps", str(STEPS), "--every", str(EVERY), "--size",
                *map(str, SIZE), "--output", folder, "--steering", steering]
-    # As cv.run_with_display: Xvfb now and then refuses a connection, on which VTK aborts
-    # the process ("bad X server connection"); up to three runs in all.
+    # As cv.run_with_display: an X server that resets between clients can refuse a
+    # connection, on which VTK aborts the process ("bad X server connection"); up to three
+    # runs in all.
     for attempt in range(3):
         if attempt:
             print("cvplume could not connect to the X server; once more", flush=True)

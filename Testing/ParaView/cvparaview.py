@@ -28,9 +28,10 @@ TYPE = "Curvilinear Volume"
 
 def run_with_display(command, env, timeout, name):
     """Runs a ParaView process and returns its CompletedProcess; runs it again (up to three
-    times in all) when a process could not connect to the X server (Xvfb under load now and
-    then refuses a connection: platform notes). Fails the test when it does not finish in
-    time."""
+    times in all) when a process could not connect to the X server. An X server started
+    without -noreset (a plain `xvfb-run`) resets whenever its last client leaves, and a
+    connection made during the reset fails; scripts/run-tests.sh passes -noreset, this
+    covers other servers. Fails the test when it does not finish in time."""
     for attempt in range(3):
         if attempt:
             time.sleep(2.0)
