@@ -20,6 +20,7 @@ endfunction ()
 
 curvilinear_add_python_test(CLI.ExampleScene test_example_scene.py)
 curvilinear_add_python_test(Python.Wrapping test_python_wrapping.py)
+curvilinear_add_python_test(IO.VTSLayouts test_vts_layouts.py)
 
 add_subdirectory(Reference)
 add_subdirectory(HardGrids)

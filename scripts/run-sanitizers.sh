@@ -41,7 +41,7 @@ for sanitizer in "${sanitizers[@]}"; do
         fuzz_structured_grid fuzz_transfer_function)
       tests=${TESTS:-'RayCastCxx|^CLI\.|^Reference\.Analytic|^HardGrids\.|^Fuzz\.|^Concurrency\.'}
       # The tests' scripts and the renderers they start inherit these.
-      export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=0:strict_string_checks=1"
+      export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=0:strict_string_checks=1:max_allocation_size_mb=2048"
       export LSAN_OPTIONS="suppressions=$top/Testing/Fuzz/lsan.supp"
       export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
       ;;

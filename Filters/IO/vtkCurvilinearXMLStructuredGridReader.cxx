@@ -9,9 +9,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <fstream>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <dlfcn.h>
 
@@ -43,36 +45,35 @@ protected:
 vtkStandardNewMacro(NonDeferringDataParser);
 
 /**
- * The first three words (number of blocks, block size, size of the last block when
- * partial, else 0; all uncompressed) of the header of a compressed array whose encoded
- * data start at `position` in `path`: header words of `wordSize` bytes, base64 or raw, in
- * the file's byte order. False if the file ends first.
+ * The first `count` words of the header of a compressed array whose encoded data start at
+ * `position` in `path` (number of blocks, block size, size of the last block when partial,
+ * else 0, all uncompressed; then the compressed size of each block): header words of
+ * `wordSize` bytes, base64 or raw, in the file's byte order. False if the file ends first.
  */
 bool ReadBlockHeader(const std::string& path, long long position, bool base64, int wordSize,
-  bool bigEndian, unsigned long long words[3])
+  bool bigEndian, std::size_t count, std::vector<unsigned long long>& words)
 {
   std::ifstream file(path, std::ios::binary);
   file.seekg(position);
-  unsigned char bytes[24] = { 0 };
+  const std::size_t size = count * wordSize;
+  std::vector<unsigned char> bytes(size);
   if (base64)
   {
-    unsigned char text[32];
-    if (!file.read(reinterpret_cast<char*>(text), 32))
-    {
-      return false;
-    }
-    if (vtkBase64Utilities::DecodeSafely(text, 32, bytes, sizeof(bytes)) < 3u * wordSize)
+    // The header is encoded on its own: 4 characters for each 3 bytes, the last padded.
+    std::vector<unsigned char> text((size + 2) / 3 * 4);
+    if (!file.read(reinterpret_cast<char*>(text.data()), static_cast<std::streamsize>(text.size())) ||
+      vtkBase64Utilities::DecodeSafely(text.data(), text.size(), bytes.data(), size) < size)
     {
       return false;
     }
   }
-  else if (!file.read(reinterpret_cast<char*>(bytes), 3 * wordSize))
+  else if (!file.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size)))
   {
     return false;
   }
-  for (int w = 0; w < 3; ++w)
+  words.assign(count, 0);
+  for (std::size_t w = 0; w < count; ++w)
   {
-    words[w] = 0;
     for (int b = 0; b < wordSize; ++b)
     {
       const int index = bigEndian ? b : wordSize - 1 - b;
@@ -80,6 +81,14 @@ bool ReadBlockHeader(const std::string& path, long long position, bool base64, i
     }
   }
   return true;
+}
+
+/// A count held in a double (possibly beyond any integer type), written as an integer.
+std::string Count(double value)
+{
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.0f", value);
+  return text;
 }
 } // namespace
 
@@ -151,8 +160,9 @@ int vtkCurvilinearXMLStructuredGridReader::ReadPiece(vtkXMLDataElement* ePiece)
   }
   // Compressed arrays start with a header of block counts and sizes, which VTK allocates
   // as it reads it: a header claiming billions of blocks is a hang, and VTK allocates each
-  // block's claimed uncompressed size. The blocks must fit in what follows in the file, and
-  // their uncompressed bytes in the array (at most 8 bytes per value of the piece).
+  // block's claimed uncompressed and compressed size. The header and the compressed blocks
+  // must fit in what follows in the file, and the uncompressed bytes in the array (at most
+  // 8 bytes per value of the piece).
   vtkXMLDataElement* root = this->XMLParser ? this->XMLParser->GetRootElement() : nullptr;
   int extent[6];
   if (root && root->GetAttribute("compressor") && this->FileName &&
@@ -211,22 +221,33 @@ int vtkCurvilinearXMLStructuredGridReader::ReadPiece(vtkXMLDataElement* ePiece)
         array->GetScalarAttribute("NumberOfComponents", components);
         const double arrayBytes =
           8.0 * (std::string(section) == "CellData" ? cells : points) * std::max(1, components);
-        unsigned long long words[3] = { 0, 0, 0 };
+        std::vector<unsigned long long> words;
         const double available = (fileSize - position) * (base64 ? 0.75 : 1.0);
-        const bool read =
-          ReadBlockHeader(this->FileName, position, base64, wordSize, bigEndian, words);
-        const double uncompressed = words[0] == 0 ? 0.0
-                                                  : (static_cast<double>(words[0]) - 1.0) * words[1] +
-            static_cast<double>(words[2] ? words[2] : words[1]);
-        if (!read || static_cast<double>(words[0]) * wordSize > available ||
-          static_cast<double>(words[1]) > vtkCurvilinearRayCaster::GetMemoryLimit() / 4.0 ||
-          uncompressed > arrayBytes)
+        bool fits = ReadBlockHeader(this->FileName, position, base64, wordSize, bigEndian, 3, words);
+        const double blocks = fits ? static_cast<double>(words[0]) : 0.0;
+        const double uncompressed =
+          blocks == 0.0 ? 0.0 : (blocks - 1.0) * words[1] + (words[2] ? words[2] : words[1]);
+        fits = fits && (3.0 + blocks) * wordSize <= available &&
+          words[1] <= vtkCurvilinearRayCaster::GetMemoryLimit() / 4.0 && uncompressed <= arrayBytes;
+        double compressed = 0.0;
+        if (fits)
+        {
+          fits = ReadBlockHeader(this->FileName, position, base64, wordSize, bigEndian,
+            3 + static_cast<std::size_t>(blocks), words);
+          for (std::size_t b = 3; fits && b < words.size(); ++b)
+          {
+            compressed += static_cast<double>(words[b]);
+          }
+          fits = fits && (3.0 + blocks) * wordSize + compressed <= available;
+        }
+        if (!fits)
         {
           vtkErrorMacro("the compressed array '"
-            << name << "' in the " << section << " claims " << words[0] << " blocks of "
-            << words[1] << " bytes (the last " << words[2]
-            << "), which the rest of the file (" << std::max(0LL, fileSize - position)
-            << " bytes), the array (at most " << arrayBytes
+            << name << "' in the " << section << " claims " << Count(blocks) << " blocks of "
+            << (words.size() > 1 ? words[1] : 0) << " bytes (the last "
+            << (words.size() > 2 ? words[2] : 0) << ") compressed to " << Count(compressed)
+            << " bytes, which the rest of the file (" << std::max(0LL, fileSize - position)
+            << " bytes), the array (at most " << Count(arrayBytes)
             << " bytes) or the memory cannot hold");
           return 0;
         }
