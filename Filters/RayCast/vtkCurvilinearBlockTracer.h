@@ -65,6 +65,11 @@ struct BlockFrame
   MarchSettings Settings; // Settings.Shader is set by the tracer (to its Lighting, if on)
   LocatorStrategy Strategy = LocatorStrategy::CellWalk;
   double DepthTolerance = 0.0; // crossings closer than this are one crossing
+  /// The box of the cells turned inside out, empty unless cells fold over one another.
+  /// Such cells can reach out through the boundary faces, and the fold, not a boundary
+  /// face, then bounds the grid: rays are sampled throughout this box, besides between
+  /// their boundary crossings.
+  Box InvertedCells;
 };
 
 class BlockTracer
@@ -127,7 +132,7 @@ public:
     {
       return false; // the ray sees no brick that could be visible
     }
-    this->FindIntervals(tile, i, j, ray, tNear, tFar, boundaryTests);
+    this->FindIntervals(tile, i, j, ray, inverse, tNear, tFar, boundaryTests);
     return !ray.Intervals.empty();
   }
 
@@ -299,9 +304,11 @@ private:
     return true;
   }
 
-  /// Where the ray is inside the block, from its crossings of the boundary faces.
-  void FindIntervals(int tile, int i, int j, BlockRay& ray, double tNear, double tFar,
-    long long& boundaryTests) const
+  /// Where the ray is inside the block: between its crossings of the boundary faces, and
+  /// wherever it is in the box of inverted cells (BlockFrame::InvertedCells), where each
+  /// sample is located among the cells (one in none is empty).
+  void FindIntervals(int tile, int i, int j, BlockRay& ray, const Vec3& inverse, double tNear,
+    double tFar, long long& boundaryTests) const
   {
     const BoundarySurface& boundary = *this->Frame.Boundary;
     ray.Hits.clear();
@@ -323,6 +330,12 @@ private:
       ++boundaryTests;
     }
     BuildIntervals(ray.Hits, tNear, tFar, this->Frame.DepthTolerance, ray.Intervals);
+    double t0, t1;
+    if (!this->Frame.InvertedCells.Empty() &&
+      this->Frame.InvertedCells.Intersect(ray.Origin, inverse, t0, t1))
+    {
+      AddUncovered(RayInterval{ std::max(t0, tNear), std::min(t1, tFar), -1 }, ray.Intervals);
+    }
   }
 
   const GridT Grid;

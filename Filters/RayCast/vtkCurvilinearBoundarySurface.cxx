@@ -275,6 +275,28 @@ void BuildIntervals(std::vector<BoundaryHit>& hits, double tNear, double tFar, d
 }
 
 //------------------------------------------------------------------------------
+void AddUncovered(const RayInterval& added, std::vector<RayInterval>& intervals)
+{
+  const std::size_t existing = intervals.size();
+  double from = added.T0;
+  for (std::size_t n = 0; n < existing && from < added.T1; ++n)
+  {
+    const double t0 = intervals[n].T0, t1 = intervals[n].T1;
+    if (t0 > from)
+    {
+      intervals.push_back({ from, std::min(t0, added.T1), -1 });
+    }
+    from = std::max(from, t1);
+  }
+  if (from < added.T1)
+  {
+    intervals.push_back({ from, added.T1, -1 });
+  }
+  std::sort(intervals.begin(), intervals.end(),
+    [](const RayInterval& x, const RayInterval& y) { return x.T0 < y.T0; });
+}
+
+//------------------------------------------------------------------------------
 void BoundarySurface::FaceAxes(int face, int& normalAxis, int& axisA, int& axisB, int& layer) const
 {
   normalAxis = face / 2;

@@ -62,6 +62,13 @@ int IntersectPatch(const Vec3& origin, const Vec3& direction, const Vec3 corners
 void BuildIntervals(std::vector<BoundaryHit>& hits, double tNear, double tFar, double tolerance,
   std::vector<RayInterval>& intervals);
 
+/**
+ * Adds the parts of a stretch that sorted, disjoint intervals leave uncovered, as
+ * intervals of their own entered anywhere (EntryCell -1): the intervals keep their ends,
+ * where the ray crosses the boundary, and the sampling that starts there.
+ */
+void AddUncovered(const RayInterval& added, std::vector<RayInterval>& intervals);
+
 class BoundarySurface
 {
 public:

@@ -50,6 +50,8 @@ struct Box
       this->Max[a] = std::max(this->Max[a], b.Max[a]);
     }
   }
+  /// Whether nothing has been added (Intersect must not be asked then).
+  bool Empty() const { return this->Min[0] > this->Max[0]; }
   bool Contains(const Vec3& p) const
   {
     return p[0] >= this->Min[0] && p[0] <= this->Max[0] && p[1] >= this->Min[1] &&

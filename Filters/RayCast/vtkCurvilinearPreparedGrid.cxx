@@ -11,6 +11,8 @@
 #include "vtkFloatArray.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
 #include "vtkStructuredGrid.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -70,6 +72,116 @@ std::string ArrayList(vtkDataSetAttributes* attributes)
     names += (a ? ", '" : "'") + std::string(name ? name : "(unnamed)") + "'";
   }
   return names.empty() ? "none" : names;
+}
+
+/**
+ * The box of the cells that are turned inside out, empty when none is. A cell's corner
+ * Jacobian is the triple product of its three edges at that corner (the trilinear map's
+ * Jacobian there). When corner Jacobians of both signs occur beyond rounding, cells fold
+ * over one another, and the cells with a corner of the less frequent sign can reach out
+ * through the boundary faces: there the faces do not bound the grid. A grid mirrored
+ * throughout does not fold, and a collapsed corner (poles, wedges) is zero, not a sign.
+ */
+template <typename GridT>
+Box InvertedCellBounds(const GridT& grid)
+{
+  // The corners x[8] of cell (i, j, k) and their Jacobians.
+  auto cornerJacobians = [&grid](int i, int j, int k, Vec3 x[8], double jacobians[8]) {
+    long long ids[8];
+    grid.CornerIds(i, j, k, ids);
+    for (int c = 0; c < 8; ++c)
+    {
+      x[c] = grid.Point(ids[c]);
+    }
+    for (int c = 0; c < 8; ++c)
+    {
+      // The edges at corner c along +i, +j and +k (corner bits 1, 2, 4).
+      jacobians[c] =
+        Dot(x[c | 1] - x[c & ~1], Cross(x[c | 2] - x[c & ~2], x[c | 4] - x[c & ~4]));
+    }
+  };
+  // Per sign: the largest corner Jacobian, and (second pass) how many cells have a corner
+  // of that sign beyond the tolerance and the box around them.
+  struct Signs
+  {
+    double Largest[2] = { 0.0, 0.0 };
+    long long Cells[2] = { 0, 0 };
+    Box Bounds[2];
+  };
+  auto overCells = [&grid](vtkSMPThreadLocal<Signs>& signs, auto&& visit) {
+    vtkSMPTools::For(0, grid.CellDims[2], [&](vtkIdType first, vtkIdType last) {
+      Signs& local = signs.Local();
+      for (int k = static_cast<int>(first); k < static_cast<int>(last); ++k)
+      {
+        for (int j = 0; j < grid.CellDims[1]; ++j)
+        {
+          for (int i = 0; i < grid.CellDims[0]; ++i)
+          {
+            visit(i, j, k, local);
+          }
+        }
+      }
+    });
+  };
+  vtkSMPThreadLocal<Signs> extremes;
+  overCells(extremes, [&](int i, int j, int k, Signs& local) {
+    Vec3 x[8];
+    double jacobians[8];
+    cornerJacobians(i, j, k, x, jacobians);
+    for (double jacobian : jacobians)
+    {
+      local.Largest[0] = std::max(local.Largest[0], jacobian);
+      local.Largest[1] = std::max(local.Largest[1], -jacobian);
+    }
+  });
+  Signs all;
+  for (const Signs& local : extremes)
+  {
+    all.Largest[0] = std::max(all.Largest[0], local.Largest[0]);
+    all.Largest[1] = std::max(all.Largest[1], local.Largest[1]);
+  }
+  const double tolerance = 1e-12 * std::max(all.Largest[0], all.Largest[1]);
+  if (std::min(all.Largest[0], all.Largest[1]) <= tolerance)
+  {
+    return Box();
+  }
+  vtkSMPThreadLocal<Signs> inverted;
+  overCells(inverted, [&](int i, int j, int k, Signs& local) {
+    Vec3 x[8];
+    double jacobians[8];
+    cornerJacobians(i, j, k, x, jacobians);
+    Vec3 lo = x[0], hi = x[0];
+    for (int c = 1; c < 8; ++c)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        lo[a] = std::min(lo[a], x[c][a]);
+        hi[a] = std::max(hi[a], x[c][a]);
+      }
+    }
+    Box bounds;
+    bounds.Set(lo, hi);
+    for (int sign = 0; sign < 2; ++sign)
+    {
+      const double factor = sign ? -1.0 : 1.0;
+      if (std::any_of(jacobians, jacobians + 8,
+            [&](double jacobian) { return factor * jacobian > tolerance; }))
+      {
+        ++local.Cells[sign];
+        local.Bounds[sign].Add(bounds);
+      }
+    }
+  });
+  for (const Signs& local : inverted)
+  {
+    for (int sign = 0; sign < 2; ++sign)
+    {
+      all.Cells[sign] += local.Cells[sign];
+      all.Bounds[sign].Add(local.Bounds[sign]);
+    }
+  }
+  // Cells with corners of both signs are in both boxes; the rarer sign is the inverted one.
+  return all.Bounds[all.Cells[1] <= all.Cells[0] ? 1 : 0];
 }
 
 /// Median cell size (cube root of the volume) and 5th percentile of the shortest edges.
@@ -230,6 +342,7 @@ std::string PreparedGrid::Prepare(
     this->BrickSet.BuildGeometry(view);
     this->BrickSet.BuildRanges(view);
     MeasureCells(view, this->BoundsDiagonal, this->HalfMedianCellSize, this->ShortEdge);
+    this->InvertedCells = InvertedCellBounds(view);
   });
   this->Values[0] = HUGE_VAL;
   this->Values[1] = -HUGE_VAL;
@@ -421,6 +534,7 @@ std::unique_ptr<BlockTracer> PreparedGrid::NewTracer(BlockFrame frame, bool skip
   frame.BrickSet = &this->BrickSet;
   frame.VisibleBricks = skipEmptySpace ? &this->VisibleBricks : nullptr;
   frame.DepthTolerance = 1e-9 * this->BoundsDiagonal;
+  frame.InvertedCells = this->InvertedCells;
   std::unique_ptr<BlockTracer> tracer;
   WithGridView(*this, this->LocalOrigin, [&](const auto& view) {
     using GridT = std::decay_t<decltype(view)>;

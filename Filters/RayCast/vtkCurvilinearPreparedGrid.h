@@ -89,6 +89,7 @@ private:
   double HalfMedianCellSize = 1.0;
   double ShortEdge = 1.0;
   double Values[2] = { 0.0, 0.0 };
+  Box InvertedCells; // empty unless cells fold (see BlockFrame::InvertedCells)
   std::vector<double> PointCopy;  // only for point types other than float/double
   std::vector<double> ScalarCopy; // only for scalar types other than float/double
   BoundarySurface Boundary;

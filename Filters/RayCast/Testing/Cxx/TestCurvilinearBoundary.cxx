@@ -116,6 +116,23 @@ bool TestIntervals()
   build({ { -1.0, true, 1 }, { 0.5, false, 1 } }, 0.0);
   ok &= Expect(intervals.size() == 1 && same(intervals[0].T0, 0.0) && same(intervals[0].T1, 0.5),
     "crossings behind the ray's start are ignored");
+
+  // The box of inverted cells adds only what the boundary intervals leave out.
+  build({ { 1.0, true, 3 }, { 2.0, false, 3 }, { 3.0, true, 7 }, { 4.0, false, 7 } });
+  AddUncovered({ 0.5, 3.5, -1 }, intervals);
+  ok &= Expect(intervals.size() == 4 && same(intervals[0].T0, 0.5) && same(intervals[0].T1, 1.0) &&
+      intervals[0].EntryCell == -1 && same(intervals[1].T0, 1.0) && same(intervals[1].T1, 2.0) &&
+      intervals[1].EntryCell == 3 && same(intervals[2].T0, 2.0) && same(intervals[2].T1, 3.0) &&
+      intervals[2].EntryCell == -1 && same(intervals[3].T0, 3.0) && same(intervals[3].T1, 4.0) &&
+      intervals[3].EntryCell == 7,
+    "a box across two stretches adds the gaps before and between them, which keep their ends");
+  AddUncovered({ 1.2, 1.8, -1 }, intervals);
+  ok &= Expect(intervals.size() == 4, "a box within a stretch adds nothing");
+  intervals.clear();
+  AddUncovered({ 0.5, 0.25, -1 }, intervals);
+  AddUncovered({ 0.25, 0.75, -1 }, intervals);
+  ok &= Expect(intervals.size() == 1 && same(intervals[0].T0, 0.25) && same(intervals[0].T1, 0.75),
+    "an empty box adds nothing; a box on a ray that misses the boundary is one stretch");
   return ok;
 }
 
