@@ -40,7 +40,8 @@ THRESHOLD = 1.0 / 255.0
 @dataclass(frozen=True)
 class Bounds:
     """Largest acceptable differences of one image against another. A pixel is a coverage
-    tie, not a mismatch, when both alphas are within tie_band of the 1/255 threshold."""
+    tie, not a mismatch, when both alphas are within tie_band of the 1/255 threshold (an
+    alpha of 0 is within 1/255 of it: a ray the reference gave no sample)."""
     coverage_pixels: int
     rmse: float
     max_error: float
@@ -173,7 +174,7 @@ class Checker:
         counted = ~ambiguous if ambiguous is not None else np.ones(image.shape[:2], bool)
         a, b = image[..., 3], other[..., 3]
         band = bounds.tie_band
-        ties = (np.abs(a - THRESHOLD) < band) & (np.abs(b - THRESHOLD) < band)
+        ties = (np.abs(a - THRESHOLD) <= band) & (np.abs(b - THRESHOLD) <= band)
         differs = (a > THRESHOLD) != (b > THRESHOLD)
         mismatch = differs & counted & ~ties
         error = np.abs(image.astype(float) - other)[counted]
