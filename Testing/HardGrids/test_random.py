@@ -2,12 +2,14 @@
 
 Each scene is drawn from a seed: a box of 2-12 points per side with uniform or
 geometrically stretched spacing, bent by a few random smooth waves (one grid in five as it
-comes, cells folded or not; the others redrawn smaller until no cell folds), turned, scaled along each axis by up to 100x and moved; a camera looking
-at it from a random side (perspective or parallel, now and then from inside the grid's
-box); a random transfer function (2-5 rows, their scalars partly outside the field's
+comes, cells folded or not; the others redrawn smaller until no cell folds), turned,
+scaled along each axis by up to 100x and moved; a camera looking at it from a random side
+(perspective or parallel, now and then from inside the grid's box); a random transfer
+function (2-5 rows, their scalars partly outside the field's
 range) and unit distance. Views of a field linear in position are compared with the exact
 image (exact.py), or with cvreference where cells fold; views of a random smooth field
-(point or cell data, shaded or not) with cvreference. The bounds are harness.py's, with the reference's scaled to the transfer
+(point or cell data, shaded or not; the linear field again where cells fold) with
+cvreference. The bounds are harness.py's, with the reference's scaled to the transfer
 function's largest extinction (REFERENCE_BOUNDS assume sigma_max * step of about 1e-2).
 ctest runs 8 scenes; Testing/HardGrids/README.md records a longer sweep.
 
@@ -122,7 +124,12 @@ def views_of(seed, folder):
                                                       "smooth": (smooth, np.float64)},
                      cell_arrays={"cells": (np.mean(corners, axis=0), np.float64)})
     diagonal = float(np.linalg.norm(np.ptp(points.reshape(-1, 3), axis=0)))
-    step = diagonal / 1000.0
+    # Small enough that the midpoint rule's error (step^2) stays well within the exact
+    # bounds for the sharpest transfer functions drawn (at diagonal / 1000 one view of a
+    # 60-seed sweep exceeded them, and its error fell 16-fold per 4-fold smaller step), and
+    # that the error at the jumps of cell data (sigma_max * step / 2 per face) stays well
+    # below the reference's.
+    step = diagonal / 4000.0
     print(f"seed {seed}: {points.shape[2]}x{points.shape[1]}x{points.shape[0]} points, "
           f"{grids.describe_cells(points)}, diagonal {diagonal:.3g}")
 
@@ -130,7 +137,8 @@ def views_of(seed, folder):
                                  transfer(rng, diagonal))
     jacobians = grids.corner_jacobians(points)
     tiny = 1e-12 * np.abs(jacobians).max()
-    if (jacobians > tiny).any() and (jacobians < -tiny).any():
+    folds = (jacobians > tiny).any() and (jacobians < -tiny).any()
+    if folds:
         # Where folded cells reach out through the boundary faces, exact.py's count of
         # boundary crossings is not where the cells are: cvreference judges instead.
         linear = harness.View(f"{seed}_linear_reference", linear_scene, step,
@@ -139,15 +147,18 @@ def views_of(seed, folder):
         linear = harness.exact_view(f"{seed}_exact", linear_scene, points, field, step)
 
     association = "cell" if rng.random() < 0.3 else "point"
-    reference_scene = harness.scene(grid_file, "cells" if association == "cell" else "smooth",
-                                    camera(rng, points), SIZE, transfer(rng, diagonal),
-                                    association=association)
+    array = "cells" if association == "cell" else "smooth"
+    if folds:
+        # Where cells overlap, the smooth and cell fields take a value per cell, and which
+        # one counts is a convention (cvreference: the lowest cell id); the linear field
+        # is the same in all of them.
+        array, association = "linear", "point"
+    reference_scene = harness.scene(grid_file, array, camera(rng, points), SIZE,
+                                    transfer(rng, diagonal), association=association)
     if rng.random() < 0.5:
         reference_scene["shading"] = {"enabled": True, "ambient": 0.2, "diffuse": 0.6,
                                       "specular": 0.3, "specular_power": 20.0}
-    # cvrender takes a quarter of the exact view's step here, so that its own error at the
-    # jumps of cell data (sigma_max * step / 2 per face) stays well below the reference's.
-    reference = harness.View(f"{seed}_reference", reference_scene, step / 4.0,
+    reference = harness.View(f"{seed}_reference", reference_scene, step,
                              reference_bounds=reference_bounds(reference_scene, diagonal))
     return linear, reference
 
