@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Curvilinear Volume: direct ray casting of vtkStructuredGrid for VTK and ParaView.
 #
 # Built against ParaView 5.11's bundled VTK (Debian's paraview-dev). The VTK modules
@@ -25,10 +27,8 @@ find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingViews Catalyst PythonCata
 include(CTest)
 set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects")
 
-# Real datasets shipped beside the checkout (../shared/data); tests that need them are
-# skipped when they are absent.
-set(CURVILINEAR_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data"
-  CACHE PATH "Folder with the real curvilinear datasets (bluntfin, combustor)")
+# curvilinear_add_python_test and the environment of the test scripts.
+include("${CMAKE_CURRENT_SOURCE_DIR}/CMake/CurvilinearTesting.cmake")
 
 vtk_module_find_modules(curvilinear_module_files
   "${CMAKE_CURRENT_SOURCE_DIR}/Filters"

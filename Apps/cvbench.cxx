@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // cvbench: speed against error of the curvilinear ray caster on the example scene.
 //
 //   cvbench [--sizes 128,256,512] [--frames N] [--table-4-1] [--reference-factor F]
@@ -11,6 +13,7 @@
 // A benchmark, not a test: it prints figures and asserts nothing. Ratios between rows are
 // meaningful; absolute times on a shared machine are not.
 #include "vtkCurvilinearRayCaster.h"
+#include "vtkCurvilinearSystem.h"
 #include "vtkTerrainPlumeSource.h"
 
 #include "vtkCamera.h"
@@ -54,7 +57,8 @@ Error Compare(const std::vector<float>& image, const std::vector<float>& referen
 
 std::vector<float> Copy(vtkFloatArray* image)
 {
-  return std::vector<float>(image->GetPointer(0), image->GetPointer(0) + image->GetNumberOfValues());
+  return std::vector<float>(
+    image->GetPointer(0), image->GetPointer(0) + image->GetNumberOfValues());
 }
 
 /// The example scene of Data/terrain_plume.json.
@@ -162,8 +166,8 @@ Measurement Measure(vtkStructuredGrid* grid, vtkVolumeProperty* property, int si
   return m;
 }
 
-std::vector<float> Reference(vtkStructuredGrid* grid, vtkVolumeProperty* property, int size, double factor,
-  double& step)
+std::vector<float> Reference(
+  vtkStructuredGrid* grid, vtkVolumeProperty* property, int size, double factor, double& step)
 {
   vtkNew<vtkCamera> camera;
   vtkNew<vtkVolumeProperty> unused;
@@ -215,12 +219,13 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::fprintf(stderr, "usage: cvbench [--sizes 128,256,512] [--frames N] [--table-4-1] "
-                           "[--reference-factor F]\n");
+      std::fprintf(stderr,
+        "usage: cvbench [--sizes 128,256,512] [--frames N] [--table-4-1] "
+        "[--reference-factor F]\n");
       return 1;
     }
   }
-  const std::string backend = vtkCurvilinearRayCaster::UseThreadedBackend();
+  const std::string backend = vtkCurvilinearSystem::UseThreadedBackend();
   vtkSMPTools::Initialize();
   vtkNew<vtkTerrainPlumeSource> source;
   source->Update();
@@ -230,10 +235,11 @@ int main(int argc, char* argv[])
   char date[32];
   std::strftime(date, sizeof(date), "%Y-%m-%d", std::localtime(&now));
   std::printf("cvbench %s: example scene %d x %d x %d points (%.2f MB), %d threads (%s)\n", date,
-    dims[0], dims[1], dims[2], grid->GetActualMemorySize() / 1024.0, vtkSMPTools::GetEstimatedNumberOfThreads(),
-    backend.c_str());
-  std::printf("error against the same scene with a %g times smaller step, no early termination\n"
-              "(RMSE and max in 1/255 of premultiplied RGBA; median frame over a %d-frame orbit)\n\n",
+    dims[0], dims[1], dims[2], grid->GetActualMemorySize() / 1024.0,
+    vtkSMPTools::GetEstimatedNumberOfThreads(), backend.c_str());
+  std::printf(
+    "error against the same scene with a %g times smaller step, no early termination\n"
+    "(RMSE and max in 1/255 of premultiplied RGBA; median frame over a %d-frame orbit)\n\n",
     factor, frames);
 
   for (bool shade : { false, true })
@@ -243,15 +249,15 @@ int main(int argc, char* argv[])
     SetUpScene(unusedCamera, property);
     property->SetShade(shade);
     std::printf("%s\n", shade ? "shaded" : "unshaded");
-    std::printf("  %-9s %-20s %8s %10s %10s %10s %9s %8s %8s\n", "size", "locator", "step", "first ms",
-      "frame ms", "samples", "RMSE", "max", "PSNR dB");
+    std::printf("  %-9s %-20s %8s %10s %10s %10s %9s %8s %8s\n", "size", "locator", "step",
+      "first ms", "frame ms", "samples", "RMSE", "max", "PSNR dB");
     for (int size : sizes)
     {
       double referenceStep;
       const std::vector<float> reference = Reference(grid, property, size, factor, referenceStep);
-      for (int strategy : { vtkCurvilinearRayCaster::CELL_WALK,
-             vtkCurvilinearRayCaster::NEAREST_POINT_HEURISTIC,
-             vtkCurvilinearRayCaster::NEAREST_POINT_FIXED_STEP })
+      for (int strategy :
+        { vtkCurvilinearRayCaster::CELL_WALK, vtkCurvilinearRayCaster::NEAREST_POINT_HEURISTIC,
+          vtkCurvilinearRayCaster::NEAREST_POINT_FIXED_STEP })
       {
         const Measurement m = Measure(grid, property, size, strategy, frames, &reference);
         std::printf("  %4dx%-4d %-20s %8.2f %10.1f %10.1f %10lld %9.3f %8.2f %8.1f\n", size, size,
@@ -284,9 +290,9 @@ int main(int argc, char* argv[])
     SetUpScene(camera, unshaded);
     for (int size : { 32, 64, 128 })
     {
-      for (int strategy : { vtkCurvilinearRayCaster::EXHAUSTIVE,
-             vtkCurvilinearRayCaster::NEAREST_POINT_FIXED_STEP,
-             vtkCurvilinearRayCaster::NEAREST_POINT_HEURISTIC, vtkCurvilinearRayCaster::CELL_WALK })
+      for (int strategy :
+        { vtkCurvilinearRayCaster::EXHAUSTIVE, vtkCurvilinearRayCaster::NEAREST_POINT_FIXED_STEP,
+          vtkCurvilinearRayCaster::NEAREST_POINT_HEURISTIC, vtkCurvilinearRayCaster::CELL_WALK })
       {
         vtkNew<vtkCurvilinearRayCaster> caster;
         caster->SetInputData(grid);

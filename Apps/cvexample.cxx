@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // cvexample: writes the example terrain-plume grid (vtkTerrainPlumeSource) as .vts
 // (inline binary, so that any VTK or ParaView reads it).
 //

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Speed against error, side by side with ParaView's built-in volume renderers.
 
     run_benchmarks.py --build BUILD [--quick] [--work DIR] [--output DIR] [--scenes A,B]
@@ -66,7 +68,8 @@ class Plan:
     large_sizes: list
     large_step_factors: list  # our sweep on the large grid, at its largest image size
     large_builtins: bool  # the resampled-image mappers on the large grid
-    large_tetrahedralize: bool  # measure tetrahedralizing the large grid (its renderers are predicted)
+    # measure tetrahedralizing the large grid (its renderers are predicted)
+    large_tetrahedralize: bool
     large_reference_check: bool  # cvreference on the large grid at its smallest size
     scaling_dimensions: list
     scaling_image_sizes: list
@@ -94,7 +97,8 @@ FULL = Plan(sizes=[128, 256, 512], pareto_size=256, step_factors=[2.0, 1.0, 0.5,
             cvreference_max_size=128, table_4_1=True, cvbench_sizes=[128, 256, 512],
             cvbench_frames=3, zsweep=["terrain"], verify_shading=True)
 QUICK = Plan(sizes=[128], pareto_size=128, step_factors=[2.0, 1.0, 0.5], terminations=[0.98],
-             resolutions=[128], builtin_step_factors=[0.5], exhaustive_sizes=[], exhaustive_frames=1,
+             resolutions=[128], builtin_step_factors=[0.5], exhaustive_sizes=[],
+             exhaustive_frames=1,
              report_locator_sizes=[128], frames=2,
              orbit_budget_s=4.0, large_dimensions=(256, 256, 256), large_sizes=[128],
              large_step_factors=[1.0], large_builtins=False, large_tetrahedralize=False,
@@ -211,7 +215,8 @@ class Benchmark:
         key = self.scene_key(scene_path, "automatic step")
         path = os.path.join(self.cache, key + ".step.json")
         if not os.path.isfile(path):
-            outcome, stats = self.cvrender(scene_path, os.path.join(self.work, scene.name + "_step.npy"))
+            outcome, stats = self.cvrender(scene_path,
+                                           os.path.join(self.work, scene.name + "_step.npy"))
             if stats is None:
                 raise SystemExit("cvrender failed on %s: %s" % (scene_path, outcome.log))
             with open(path, "w") as f:
@@ -229,7 +234,8 @@ class Benchmark:
         if not cached:
             partial = os.path.join(self.work, key + ".partial.npy")
             if tool == "cvreference":
-                command = [self.tool("cvreference"), scene_path, "--raw", partial, "--step", repr(step)]
+                command = [self.tool("cvreference"), scene_path, "--raw", partial,
+                           "--step", repr(step)]
             else:
                 command = [self.tool("cvrender"), scene_path, "--raw", partial, "--sample-distance",
                            repr(step), "--early-termination", "1"]
@@ -278,7 +284,8 @@ class Benchmark:
         if size in plan.exhaustive_sizes and not shaded and not scene.large and (
                 scene.name != "terrain" or not plan.table_4_1):  # cvbench measures it there
             specs.append(Spec("ours: mapper, exhaustive", "default", "mapper",
-                              {"locator": "exhaustive"}, default=True, frames=plan.exhaustive_frames))
+                              {"locator": "exhaustive"}, default=True,
+                              frames=plan.exhaustive_frames))
         for factor in factors:
             distance = 0.0 if factor == 1.0 else factor * step
             specs.append(Spec("ours: bare caster, cell walk", "step %gx" % factor, "caster",
@@ -294,11 +301,13 @@ class Benchmark:
         for resolution in plan.resolutions:
             for method, name in (("fixed_point", "fixed point"), ("smart", "smart")):
                 family = "%s %d^3" % (name, resolution)
-                specs.append(Spec(family, "default", method, {"resolution": resolution}, default=True))
+                specs.append(Spec(family, "default", method, {"resolution": resolution},
+                                  default=True))
                 if pareto:
                     for factor in plan.builtin_step_factors:
                         specs.append(Spec(family, "step %gx" % factor, method,
-                                          {"resolution": resolution, "sample-distance": factor * step}))
+                                          {"resolution": resolution,
+                                           "sample-distance": factor * step}))
         return specs
 
     def preprocess(self, scene, scene_path):
@@ -315,7 +324,8 @@ class Benchmark:
         for method, resolution in jobs:
             name = method if resolution is None else "resample_%d" % resolution
             out = os.path.join(folder, "%s_%s.json" % (scene.name, name))
-            command = [sys.executable, os.path.join(HERE, "worker.py"), scene_path, method, "--out", out]
+            command = [sys.executable, os.path.join(HERE, "worker.py"), scene_path, method,
+                       "--out", out]
             if resolution:
                 command += ["--resolution", str(resolution), "--image",
                             os.path.join(folder, "%s_%d.npz" % (scene.name, resolution))]
@@ -369,7 +379,8 @@ class Benchmark:
             unshaded = self.find_run(scene.name, size, False, spec.family, spec.label)
             if unshaded is not None:
                 run.update({k: v for k, v in unshaded.items() if k not in run and k != "error"})
-                run["note"] = "ignores Shade: the unshaded render, compared with the shaded reference"
+                run["note"] = ("ignores Shade: the unshaded render, compared with the shaded "
+                               "reference")
                 if unshaded.get("status") != "ok" and unshaded.get("note"):
                     run["note"] = "ignores Shade; unshaded: " + unshaded["note"]
                 run["status"] = unshaded["status"]
@@ -387,13 +398,14 @@ class Benchmark:
         resolution = options.pop("resolution", None)
         if resolution:
             entry = self.results["scenes"][scene.name]["resample_%d" % resolution]
-            command += ["--image", os.path.join(self.work, "preprocessed", "%s_%d.npz" % (scene.name, resolution)),
+            image = os.path.join(self.work, "preprocessed", "%s_%d.npz" % (scene.name, resolution))
+            command += ["--image", image,
                         "--preprocess-seconds", repr(entry["preprocess_s"])]
             run["resample_extra_bytes"] = entry["extra_bytes"]
         for option, value in options.items():
             command += ["--" + option, str(value)]
         self.log("%s %d %s: %s, %s" % (scene.name, size, "shaded" if shaded else "unshaded",
-                                      spec.family, spec.label))
+                                       spec.family, spec.label))
         for stale in (raw, out):
             if os.path.exists(stale):
                 os.remove(stale)
@@ -459,11 +471,12 @@ class Benchmark:
         first = run["first_frame_s"] * factor
         if memory <= self.memory_limit and first <= self.limit_s:
             return None
-        return ("predicted extra memory %.0f GiB and first frame %.0f s, over the limits (%.0f GiB, "
-                "%.0f s): the example grid's %s (%d x %d, %d tetrahedra: %.0f MB, %.1f s) scaled "
-                "linearly to %d tetrahedra" % (
+        return ("predicted extra memory %.0f GiB and first frame %.0f s, over the limits "
+                "(%.0f GiB, %.0f s): the example grid's %s (%d x %d, %d tetrahedra: %.0f MB, "
+                "%.1f s) scaled linearly to %d tetrahedra" % (
                     memory / GIB, first, self.memory_limit / GIB, self.limit_s, spec.family,
-                    run["size"], run["size"], run["tetrahedra"], run.get("extra_bytes", 0) / 1024 ** 2,
+                    run["size"], run["size"], run["tetrahedra"],
+                    run.get("extra_bytes", 0) / 1024 ** 2,
                     run["first_frame_s"], tetrahedra))
 
     def too_slow(self, key, size):
@@ -476,9 +489,10 @@ class Benchmark:
         predicted = fixed + seconds * (size / smaller) ** 2
         if predicted <= 0.25 * self.limit_s:
             return None
+        tetrahedralization = ", plus %.1f s tetrahedralization" % fixed if fixed else ""
         return ("predicted first render %.0f s (%.1f s at %d x %d, times the pixels%s), over a "
                 "quarter of the time limit" % (predicted, seconds, smaller, smaller,
-                                               ", plus %.1f s tetrahedralization" % fixed if fixed else ""))
+                                               tetrahedralization))
 
     def verify_shading_ignored(self, scene, size, method):
         """True where the shaded tetrahedra renders are run (not reused): once, on the
@@ -492,7 +506,8 @@ class Benchmark:
         window = self.find_run(scene.name, size, shaded, "ours: mapper, cell walk", "step 1x")
         bare = self.find_run(scene.name, size, shaded, "ours: bare caster, cell walk", "step 1x")
         if window and bare and window.get("raw") and bare.get("raw"):
-            window["display_against_caster"] = metrics.compare(np.load(window["raw"]), np.load(bare["raw"]))
+            window["display_against_caster"] = metrics.compare(np.load(window["raw"]),
+                                                               np.load(bare["raw"]))
 
     def find_run(self, scene, size, shaded, family, label):
         for run in self.results["runs"]:
@@ -504,7 +519,8 @@ class Benchmark:
     def save_bug(self, scene_path, command, outcome):
         """A reproducer for a crash or failure of our renderer, under /tmp/bench-bugs."""
         stamp = datetime.datetime.now().strftime("%H%M%S")
-        folder = os.path.join("/tmp/bench-bugs", "%s_%s" % (os.path.basename(scene_path)[:-5], stamp))
+        folder = os.path.join("/tmp/bench-bugs",
+                              "%s_%s" % (os.path.basename(scene_path)[:-5], stamp))
         os.makedirs(folder, exist_ok=True)
         shutil.copy(scene_path, folder)
         with open(os.path.join(folder, "README.txt"), "w") as f:
@@ -551,10 +567,12 @@ class Benchmark:
         independent = None
         if use_reference or check_large:
             factor = LARGE_REFERENCE_FACTOR if scene.large else REFERENCE_FACTOR
-            independent, entry["cvreference"] = self.reference(scene_path, "cvreference", step / factor)
+            independent, entry["cvreference"] = self.reference(scene_path, "cvreference",
+                                                               step / factor)
             if independent is not None and fine is not None:
                 entry["fine_against_cvreference"] = metrics.compare(fine, independent)
-        entry["used"] = "cvreference" if use_reference and independent is not None else "cvrender fine"
+        independent_used = use_reference and independent is not None
+        entry["used"] = "cvreference" if independent_used else "cvrender fine"
         self.results["references"].append(entry)
         self.save()
         return (independent if entry["used"] == "cvreference" else fine), entry
@@ -579,8 +597,10 @@ class Benchmark:
             self.log("scaling %s at %d, %s step" % (scene.name, size, step_mode))
             repetitions = []
             for _ in range(plan.scaling_repetitions):
-                outcome, stats = self.cvrender(scene_path, os.path.join(folder, scene.name + ".npy"), *options)
-                repetitions.append({"status": outcome.status, "peak_rss_bytes": outcome.peak_rss_bytes,
+                outcome, stats = self.cvrender(scene_path,
+                                               os.path.join(folder, scene.name + ".npy"), *options)
+                repetitions.append({"status": outcome.status,
+                                    "peak_rss_bytes": outcome.peak_rss_bytes,
                                     "load_average": os.getloadavg()[0], "stats": stats})
                 if stats is None:
                     break
@@ -611,9 +631,12 @@ class Benchmark:
             if match and shading:
                 locators.append({"shading": shading, "size": int(match.group(1)),
                                  "locator": match.group(3), "step": float(match.group(4)),
-                                 "first_ms": float(match.group(5)), "frame_ms": float(match.group(6)),
-                                 "samples": int(match.group(7)), "rmse_255": float(match.group(8)),
-                                 "max_255": float(match.group(9)), "psnr_db": float(match.group(10))})
+                                 "first_ms": float(match.group(5)),
+                                 "frame_ms": float(match.group(6)),
+                                 "samples": int(match.group(7)),
+                                 "rmse_255": float(match.group(8)),
+                                 "max_255": float(match.group(9)),
+                                 "psnr_db": float(match.group(10))})
         rows = []
         for match in re.finditer(r"^\s+(\d+)x(\d+)\s+(.+?)\s+([\d.]+)\s+(\d+)\s*$", section, re.M):
             rows.append({"size": int(match.group(1)), "locator": match.group(3),
@@ -634,12 +657,16 @@ class Benchmark:
             if name in scenes.available_plot3d():
                 work_list.append((scenes.plot3d_scene(name), plan.sizes))
             else:
-                self.results["notes"].append("%s: no data in %s, not measured" % (name, scenes.SHARED_DATA))
-        large = scenes.terrain_scene(self.build, self.work, plan.large_dimensions, name="large",
-                                     title="terrain plume %d x %d x %d (large)" % plan.large_dimensions)
-        work_list.insert(1, (large, plan.large_sizes))  # before the real datasets: its target matters
+                self.results["notes"].append("%s: no data in %s, not measured"
+                                             % (name, scenes.plot3d_data.FOLDER))
+        large = scenes.terrain_scene(
+            self.build, self.work, plan.large_dimensions, name="large",
+            title="terrain plume %d x %d x %d (large)" % plan.large_dimensions)
+        # before the real datasets: its target matters
+        work_list.insert(1, (large, plan.large_sizes))
         if self.args.scenes is not None:
-            work_list = [(s, sizes) for s, sizes in work_list if s.name in self.args.scenes.split(",")]
+            chosen = self.args.scenes.split(",")
+            work_list = [(s, sizes) for s, sizes in work_list if s.name in chosen]
         self.results["scene_order"] = [s.name for s, _ in work_list]
         for scene, sizes in work_list:
             self.scene(scene, sizes)
@@ -647,7 +674,8 @@ class Benchmark:
             self.results["scenes"]["terrain"] = {
                 "title": terrain.title, "points": terrain.points, "cells": terrain.cells,
                 "large": False, "measured": False, "automatic_step": self.automatic_step(
-                    terrain, scenes.write_scene(terrain, 128, False, os.path.join(self.work, "scenes")))}
+                    terrain,
+                    scenes.write_scene(terrain, 128, False, os.path.join(self.work, "scenes")))}
         self.scaling(self.results["scenes"]["terrain"]["automatic_step"])
         if plan.table_4_1:
             self.table_4_1()
@@ -673,7 +701,8 @@ def machine():
         changed.stdout.splitlines()) if changed.stdout.strip() else "")
     with open("/proc/meminfo") as f:
         info["memory_bytes"] = int(f.readline().split()[1]) * 1024
-    probe = ("import vtkmodules.vtkRenderingOpenGL2; from vtkmodules.vtkCommonCore import vtkVersion;"
+    probe = ("import vtkmodules.vtkRenderingOpenGL2; "
+             "from vtkmodules.vtkCommonCore import vtkVersion;"
              "from vtkmodules.vtkRenderingCore import vtkRenderWindow; w = vtkRenderWindow();"
              "w.SetOffScreenRendering(1); w.Render(); print(vtkVersion.GetVTKVersion());"
              "print(w.ReportCapabilities())")
@@ -691,12 +720,14 @@ def main():
     parser.add_argument("--quick", action="store_true", help="a reduced run (about 10 minutes)")
     parser.add_argument("--work", default="/tmp/curvilinear-benchmarks",
                         help="grids, images and logs (default %(default)s)")
-    parser.add_argument("--cache", default=os.path.expanduser("~/.cache/curvilinear-volume-benchmarks"),
+    parser.add_argument("--cache",
+                        default=os.path.expanduser("~/.cache/curvilinear-volume-benchmarks"),
                         help="reference images, kept between runs (default %(default)s)")
     parser.add_argument("--output", help="results.json (default: Benchmarks/results, "
                         "or WORK/quick for --quick)")
     parser.add_argument("--scenes", help="comma-separated scene names to measure (default: "
-                        "terrain, bluntfin, combustor, large); the scaling and Table 4.1 run anyway")
+                        "terrain, bluntfin, combustor, large); the scaling and Table 4.1 run "
+                        "anyway")
     parser.add_argument("--time-limit", type=float, default=200.0, help="seconds per method")
     parser.add_argument("--reference-time-limit", type=float, default=1800.0,
                         help="seconds per reference image")
@@ -710,7 +741,10 @@ def main():
                         "for the scaling and Table 4.1 (default 60, --quick 15)")
     args = parser.parse_args()
     if not args.output:
-        args.output = os.path.join(args.work, "quick", "results") if args.quick else os.path.join(HERE, "results")
+        if args.quick:
+            args.output = os.path.join(args.work, "quick", "results")
+        else:
+            args.output = os.path.join(HERE, "results")
     Benchmark(args, QUICK if args.quick else FULL).run()
 
 

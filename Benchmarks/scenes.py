@@ -1,6 +1,8 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """The benchmark scenes: which grids, cameras and transfer functions every method renders.
 
-Writes scene files (../shared/scene-format.md) that cvrender, cvreference and the worker
+Writes scene files (Docs/scene-format.md) that cvrender, cvreference and the worker
 (worker.py, for our mapper and ParaView's built-in mappers) all read, so that every method
 sees the same camera, transfer functions, background and shading coefficients. Grids that
 do not come with the build (the large and the scaling grids) are written with cvexample
@@ -12,10 +14,10 @@ import subprocess
 import sys
 from dataclasses import dataclass
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Testing", "Python"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Testing",
+                                "Python"))
 import plot3d_data  # noqa: E402  (the real datasets and their view, shared with the tests)
 
-SHARED_DATA = os.environ.get("CURVILINEAR_SHARED_DATA", "/work/shared/data")
 BACKGROUND = [0.08, 0.08, 0.12]
 SHADING = {"ambient": 0.2, "diffuse": 0.7, "specular": 0.1, "specular_power": 10.0}
 EXAMPLE_DIMENSIONS = (67, 47, 37)
@@ -81,7 +83,7 @@ def terrain_scene(build, work, dimensions, name=None, title=None):
 def plot3d_scene(name):
     """A real PLOT3D dataset (density) in the view the tests take of it
     (Testing/Python/plot3d_data.py)."""
-    xyz, q = plot3d_data.files(name, SHARED_DATA)
+    xyz, q = plot3d_data.files(name)
     grid = plot3d_data.read_density(xyz, q)
     centre, radius = plot3d_data.bounding_sphere(grid)
     base = {
@@ -97,9 +99,9 @@ def plot3d_scene(name):
 
 
 def available_plot3d():
-    """The real datasets present in SHARED_DATA (the benchmark reports missing ones)."""
+    """The real datasets present in Data/Real (the benchmark reports missing ones)."""
     return [name for name in plot3d_data.DATASETS
-            if all(os.path.isfile(f) for f in plot3d_data.files(name, SHARED_DATA))]
+            if all(os.path.isfile(f) for f in plot3d_data.files(name))]
 
 
 def write_scene(scene, size, shaded, folder):
@@ -108,7 +110,8 @@ def write_scene(scene, size, shaded, folder):
     content["image"]["size"] = [size, size]
     content["shading"] = {"enabled": shaded, **SHADING}
     os.makedirs(folder, exist_ok=True)
-    path = os.path.join(folder, "%s_%d_%s.json" % (scene.name, size, "shaded" if shaded else "unshaded"))
+    shading = "shaded" if shaded else "unshaded"
+    path = os.path.join(folder, "%s_%d_%s.json" % (scene.name, size, shading))
     with open(path, "w") as f:
         json.dump(content, f, indent=1)
     return path

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Runs one benchmark process under a time limit and a memory limit, and measures it.
 
 The process gets its own session; when it passes a limit, that session (the process and

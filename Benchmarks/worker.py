@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Benchmark worker: renders one scene with one method and one setting, alone in its process,
 so that its memory is its own. Run by run_benchmarks.py, under a display (Xvfb).
 
@@ -56,6 +58,7 @@ from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
 from curvilinear_volume.vtkCurvilinearVolumeIO import vtkCurvilinearScene
 from curvilinear_volume.vtkCurvilinearVolumeRayCast import vtkCurvilinearRayCaster
+from curvilinear_volume.vtkCurvilinearVolumeSystem import vtkCurvilinearSystem
 from curvilinear_volume.vtkCurvilinearVolumeRendering import vtkCurvilinearVolumeMapper
 
 LOCATORS = {"walk": 0, "heuristic": 1, "fixed-step": 2, "exhaustive": 3}
@@ -94,7 +97,8 @@ class Result:
     def set(self, **fields):
         self.data.update(fields)
         self.data["peak_rss_bytes"] = memory()["VmHWM"]
-        self.data["extra_bytes"] = self.data["peak_rss_bytes"] - self.data.get("baseline_rss_bytes", 0)
+        baseline = self.data.get("baseline_rss_bytes", 0)
+        self.data["extra_bytes"] = self.data["peak_rss_bytes"] - baseline
         self.data["load_average_end"] = os.getloadavg()[0]
         times = self.data["frame_s"]
         self.data["median_frame_s"] = float(np.median(times)) if times else None
@@ -246,12 +250,28 @@ def make_mapper(args, scene, data):
     return mapper
 
 
+def configure_caster(scene, caster):
+    """The scene's grid, array, property, camera, image size, step and tolerance on the
+    caster (as cvrender does, Apps/CurvilinearSceneCaster.h)."""
+    caster.SetInputData(scene.GetGrid())
+    caster.SetArrayName(scene.GetArrayName())
+    caster.SetArrayAssociation(scene.GetArrayAssociation())
+    caster.SetArrayComponent(0)
+    caster.SetVolumeProperty(scene.GetVolumeProperty())
+    caster.SetCamera(scene.GetCamera())
+    size = scene.GetImageSize()
+    caster.SetImageSize(size[0], size[1])
+    caster.SetSampleDistance(scene.GetSampleDistance())
+    if scene.GetTolerance() > 0:
+        caster.SetTolerance(scene.GetTolerance())
+
+
 def run_caster(args, scene, size, result):
     """Our bare caster: the same frames without a window, threaded as cvrender is (the
     mapper selects the threaded backend itself)."""
-    result.set(smp_backend=vtkCurvilinearRayCaster.UseThreadedBackend())
+    result.set(smp_backend=vtkCurvilinearSystem.UseThreadedBackend())
     caster = vtkCurvilinearRayCaster()
-    scene.Configure(caster)
+    configure_caster(scene, caster)
     caster.SetLocatorStrategy(LOCATORS[args.locator])
     caster.SetSampleDistance(args.sample_distance)
     caster.SetEarlyTerminationThreshold(args.early_termination)
@@ -323,7 +343,8 @@ def main():
         return
     if args.method in ("resample", "tetrahedralize"):
         result.set(baseline_rss_bytes=memory()["VmRSS"], peak_reset=reset_peak())
-        grid = rendered_array_only(scene.GetGrid(), scene.GetArrayName(), scene.GetArrayAssociation())
+        grid = rendered_array_only(scene.GetGrid(), scene.GetArrayName(),
+                                   scene.GetArrayAssociation())
         start = time.perf_counter()
         if args.method == "resample":
             resample = vtkResampleToImage()

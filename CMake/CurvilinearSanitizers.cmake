@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 # CURVILINEAR_SANITIZER: builds the project's own code (modules, command-line tools, tests)
 # with a sanitizer, and adds the hardening tests (Testing/Fuzz, Testing/Concurrency).
 #

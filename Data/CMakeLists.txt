@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 # The example scene: the grid is generated at build time (no binaries in the repository),
 # the scene files are copied beside it so that their relative paths resolve.
 set(example_dir "${CMAKE_BINARY_DIR}/Data")

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 # In situ: the Catalyst adaptor and C/Fortran API (Adaptor/, Fortran/), the example
 # simulation (Example/), its Catalyst scripts (Scripts/) and tests (Testing/).
 # Built always; the tests only with BUILD_TESTING.

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 # The ParaView plugin: one module, CurvilinearVolume::Representation (the representation,
 # its server-manager proxy class and XML). Qt-free, so it loads in paraview, pvpython,
 # pvbatch, pvserver and Catalyst alike.

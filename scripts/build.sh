@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Sets up the machine if needed, then configures and builds the project in $BUILD_DIR
 # (default: build/ in the checkout).
 set -euo pipefail

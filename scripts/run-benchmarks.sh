@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 # The benchmark in one command: set up what is missing, build, run every measurement
 # (Benchmarks/run_benchmarks.py: our ray caster beside ParaView's built-in volume mappers,
 # scaling, Table 4.1) under Xvfb, then regenerate Benchmarks/README.md, its tables and

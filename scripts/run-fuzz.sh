@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Fuzzes every input the project parses with libFuzzer (Testing/Fuzz/README.md): installs
 # clang if missing, builds the fuzz targets with CURVILINEAR_SANITIZER=fuzzer (libFuzzer +
 # ASan + UBSan) in $BUILD_DIR, then runs each target for SECONDS (default 60), niced, on a

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Sanitizer runs of the ray-casting core, the command-line renderer and their tests
 # (Testing/Fuzz/README.md): sets the machine up, configures one build per sanitizer with
 # CURVILINEAR_SANITIZER, builds only what the tests need, and runs them with

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Sets up and builds if needed, then runs every test. OpenGL tests need a display: the
 # whole ctest run goes under Xvfb (retried once, as xvfb-run sometimes fails to start).
 # -noreset: by default Xvfb resets whenever its last client disconnects, and a client that

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs the Debian 12 packages that the build, the tests and headless rendering need.
 # Idempotent and quick when everything is present (one dpkg query per package).
 set -euo pipefail
@@ -10,6 +12,7 @@ packages=(
   python3-numpy                            # test and benchmark scripts
   gfortran                                 # Fortran binding of the in-situ API
   xvfb xauth                               # headless OpenGL for image tests
+  clang-format-14 flake8                   # scripts/check-format.sh (C++ format, Python lint)
 )
 
 missing=()

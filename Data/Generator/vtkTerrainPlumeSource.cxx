@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Analytic terrain-following grid and Gaussian plume (see the header).
 #include "vtkTerrainPlumeSource.h"
 
@@ -39,11 +41,10 @@ double vtkTerrainPlumeSource::TerrainHeight(double x, double y) const
 {
   // Two hills in the plume's path, a ridge to the south and gentle undulation.
   const double u = x / this->Length, v = y / this->Width;
-  auto hill = [](double du, double dv, double radius) {
-    return std::exp(-(du * du + dv * dv) / (radius * radius));
-  };
-  const double hills = 420.0 * hill(u - 0.42, 0.9 * (v - 0.55), 0.13) +
-    300.0 * hill(u - 0.70, v - 0.40, 0.10);
+  auto hill = [](double du, double dv, double radius)
+  { return std::exp(-(du * du + dv * dv) / (radius * radius)); };
+  const double hills =
+    420.0 * hill(u - 0.42, 0.9 * (v - 0.55), 0.13) + 300.0 * hill(u - 0.70, v - 0.40, 0.10);
   const double ridge = 260.0 * std::exp(-std::pow((v - 0.12) / 0.12, 2.0)) *
     (0.6 + 0.4 * std::sin(2.0 * Pi * 1.5 * u));
   const double undulation = 30.0 * std::sin(2.0 * Pi * 3.0 * u) * std::cos(2.0 * Pi * 2.0 * v);
@@ -126,7 +127,8 @@ int vtkTerrainPlumeSource::RequestData(
 
         // Log-profile wind along x, tilted to follow the ground's slope.
         const double h = 1.0;
-        const double slope = (this->TerrainHeight(x + h, y) - this->TerrainHeight(x - h, y)) / (2 * h);
+        const double slope =
+          (this->TerrainHeight(x + h, y) - this->TerrainHeight(x - h, y)) / (2 * h);
         const double speed = WindSpeed * std::log1p(above / 2.0) / std::log1p(this->Top / 2.0);
         wind->SetTuple3(id, speed, 0.0, speed * slope * (1.0 - layer));
       }

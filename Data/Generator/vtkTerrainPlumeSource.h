@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkTerrainPlumeSource
  * @brief   A terrain-following curvilinear grid with a pollutant plume carried west to east.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // PNG and .npy output of ray-cast images (see the header).
 #include "vtkCurvilinearImageWriter.h"
 
@@ -47,7 +49,8 @@ bool vtkCurvilinearImageWriter::WritePNG(const std::string& path)
     for (int c = 0; c < 3; ++c)
     {
       const double value = in[4 * n + c] + (1.0 - alpha) * this->Background[c];
-      out[3 * n + c] = static_cast<unsigned char>(std::lround(255.0 * std::min(1.0, std::max(0.0, value))));
+      out[3 * n + c] =
+        static_cast<unsigned char>(std::lround(255.0 * std::min(1.0, std::max(0.0, value))));
     }
   }
   image->GetPointData()->SetScalars(rgb);

@@ -1,11 +1,12 @@
-// Scene JSON parsing and checking (see the header and scene-format.md).
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
+// Scene JSON parsing and checking (see the header and Docs/scene-format.md).
 #include "vtkCurvilinearScene.h"
 
 #include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCurvilinearGridFileReader.h"
-#include "vtkCurvilinearRayCaster.h"
 #include "vtkDataObject.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
@@ -60,7 +61,8 @@ void CheckKeys(const Json& object, const std::string& path, const std::set<std::
       {
         expected += (expected.empty() ? "" : ", ") + key;
       }
-      throw SceneError("unknown key '" + Join(path, it.key()) + "' (expected one of: " + expected + ")");
+      throw SceneError(
+        "unknown key '" + Join(path, it.key()) + "' (expected one of: " + expected + ")");
     }
   }
 }
@@ -111,14 +113,15 @@ long long Integer(const Json& value, const std::string& path, long long low, lon
   return number;
 }
 
-double NumberIn(const Json& value, const std::string& path, double low, double high, bool openLow = false)
+double NumberIn(
+  const Json& value, const std::string& path, double low, double high, bool openLow = false)
 {
   const double number = Number(value, path);
   if (number < low || number > high || (openLow && number == low))
   {
     std::ostringstream message;
-    message << "'" << path << "' is " << number << "; it must be " << (openLow ? "> " : ">= ") << low
-            << (high < HUGE_VAL ? " and <= " + std::to_string(high) : std::string());
+    message << "'" << path << "' is " << number << "; it must be " << (openLow ? "> " : ">= ")
+            << low << (high < HUGE_VAL ? " and <= " + std::to_string(high) : std::string());
     throw SceneError(message.str());
   }
   return number;
@@ -175,8 +178,8 @@ std::vector<std::vector<double>> Rows(const Json& value, const std::string& path
     if (!rows.empty() && numbers[0] < rows.back()[0])
     {
       std::ostringstream message;
-      message << "'" << path << "' rows must be sorted by scalar: row " << n << " has " << numbers[0]
-              << " after " << rows.back()[0];
+      message << "'" << path << "' rows must be sorted by scalar: row " << n << " has "
+              << numbers[0] << " after " << rows.back()[0];
       throw SceneError(message.str());
     }
     rows.push_back(numbers);
@@ -245,7 +248,8 @@ bool vtkCurvilinearScene::ReadString(const std::string& text, const std::string&
   }
   try
   {
-    CheckKeys(scene, "", { "version", "data", "image", "camera", "transfer_function", "shading", "render" });
+    CheckKeys(scene, "",
+      { "version", "data", "image", "camera", "transfer_function", "shading", "render" });
     const Json& version = Required(scene, "", "version");
     Integer(version, "version", 1, 1, "it must be 1");
 
@@ -268,8 +272,10 @@ bool vtkCurvilinearScene::ReadString(const std::string& text, const std::string&
     else
     {
       CheckKeys(*plot3d, "data.plot3d", { "xyz", "q", "function" });
-      this->Plot3DGeometry = Resolve(base, String(Required(*plot3d, "data.plot3d", "xyz"), "data.plot3d.xyz"));
-      this->Plot3DSolution = Resolve(base, String(Required(*plot3d, "data.plot3d", "q"), "data.plot3d.q"));
+      this->Plot3DGeometry =
+        Resolve(base, String(Required(*plot3d, "data.plot3d", "xyz"), "data.plot3d.xyz"));
+      this->Plot3DSolution =
+        Resolve(base, String(Required(*plot3d, "data.plot3d", "q"), "data.plot3d.q"));
       const Json* function = Optional(*plot3d, "function");
       this->Plot3DFunction = 100;
       if (function)
@@ -313,9 +319,9 @@ bool vtkCurvilinearScene::ReadString(const std::string& text, const std::string&
     }
     for (int a = 0; a < 2; ++a)
     {
-      this->ImageSize[a] = static_cast<int>(Integer(size[a], "image.size[" + std::to_string(a) + "]",
-        1, MaximumImageSide, "each side must be an integer from 1 to " +
-          std::to_string(MaximumImageSide) + " pixels"));
+      this->ImageSize[a] = static_cast<int>(Integer(size[a],
+        "image.size[" + std::to_string(a) + "]", 1, MaximumImageSide,
+        "each side must be an integer from 1 to " + std::to_string(MaximumImageSide) + " pixels"));
     }
     this->Background[0] = this->Background[1] = this->Background[2] = 0.0;
     if (const Json* background = Optional(image, "background"))
@@ -331,18 +337,23 @@ bool vtkCurvilinearScene::ReadString(const std::string& text, const std::string&
     // camera
     const Json& camera = Required(scene, "", "camera");
     CheckKeys(camera, "camera",
-      { "position", "focal_point", "view_up", "view_angle", "parallel_projection", "parallel_scale" });
-    const std::vector<double> position = Numbers(Required(camera, "camera", "position"), "camera.position", 3);
+      { "position", "focal_point", "view_up", "view_angle", "parallel_projection",
+        "parallel_scale" });
+    const std::vector<double> position =
+      Numbers(Required(camera, "camera", "position"), "camera.position", 3);
     const std::vector<double> focal =
       Numbers(Required(camera, "camera", "focal_point"), "camera.focal_point", 3);
-    const std::vector<double> up = Numbers(Required(camera, "camera", "view_up"), "camera.view_up", 3);
-    const double dx = focal[0] - position[0], dy = focal[1] - position[1], dz = focal[2] - position[2];
+    const std::vector<double> up =
+      Numbers(Required(camera, "camera", "view_up"), "camera.view_up", 3);
+    const double dx = focal[0] - position[0], dy = focal[1] - position[1],
+                 dz = focal[2] - position[2];
     const double distance = std::sqrt(dx * dx + dy * dy + dz * dz);
     if (!(distance > 0.0))
     {
       throw SceneError("'camera.position' and 'camera.focal_point' coincide");
     }
-    const double cx = up[1] * dz - up[2] * dy, cy = up[2] * dx - up[0] * dz, cz = up[0] * dy - up[1] * dx;
+    const double cx = up[1] * dz - up[2] * dy, cy = up[2] * dx - up[0] * dz,
+                 cz = up[0] * dy - up[1] * dx;
     const double upLength = std::sqrt(up[0] * up[0] + up[1] * up[1] + up[2] * up[2]);
     if (!(std::sqrt(cx * cx + cy * cy + cz * cz) > 1e-9 * distance * upLength))
     {
@@ -352,9 +363,11 @@ bool vtkCurvilinearScene::ReadString(const std::string& text, const std::string&
     this->Camera->SetFocalPoint(focal.data());
     this->Camera->SetViewUp(up.data());
     const Json* angle = Optional(camera, "view_angle");
-    this->Camera->SetViewAngle(angle ? NumberIn(*angle, "camera.view_angle", 0.0, 179.0, true) : 30.0);
+    this->Camera->SetViewAngle(
+      angle ? NumberIn(*angle, "camera.view_angle", 0.0, 179.0, true) : 30.0);
     const Json* parallel = Optional(camera, "parallel_projection");
-    this->Camera->SetParallelProjection(parallel && Boolean(*parallel, "camera.parallel_projection"));
+    this->Camera->SetParallelProjection(
+      parallel && Boolean(*parallel, "camera.parallel_projection"));
     const Json* scale = Optional(camera, "parallel_scale");
     this->Camera->SetParallelScale(
       scale ? NumberIn(*scale, "camera.parallel_scale", 0.0, HUGE_VAL, true) : 1.0);
@@ -364,7 +377,8 @@ bool vtkCurvilinearScene::ReadString(const std::string& text, const std::string&
     CheckKeys(transfer, "transfer_function", { "color", "opacity", "unit_distance" });
     vtkNew<vtkColorTransferFunction> color;
     color->AllowDuplicateScalarsOn();
-    for (const auto& row : Rows(Required(transfer, "transfer_function", "color"), "transfer_function.color", 4))
+    for (const auto& row :
+      Rows(Required(transfer, "transfer_function", "color"), "transfer_function.color", 4))
     {
       color->AddRGBPoint(row[0], row[1], row[2], row[3]);
     }
@@ -391,7 +405,8 @@ bool vtkCurvilinearScene::ReadString(const std::string& text, const std::string&
     this->Property->SetSpecularPower(10.0);
     if (const Json* shading = Optional(scene, "shading"))
     {
-      CheckKeys(*shading, "shading", { "enabled", "ambient", "diffuse", "specular", "specular_power" });
+      CheckKeys(
+        *shading, "shading", { "enabled", "ambient", "diffuse", "specular", "specular_power" });
       if (const Json* enabled = Optional(*shading, "enabled"))
       {
         this->Property->SetShade(Boolean(*enabled, "shading.enabled"));
@@ -416,12 +431,17 @@ bool vtkCurvilinearScene::ReadString(const std::string& text, const std::string&
 
     // render
     this->SampleDistance = 0.0;
+    this->Tolerance = 0.0;
     if (const Json* render = Optional(scene, "render"))
     {
-      CheckKeys(*render, "render", { "sample_distance" });
+      CheckKeys(*render, "render", { "sample_distance", "tolerance" });
       if (const Json* step = Optional(*render, "sample_distance"))
       {
         this->SampleDistance = NumberIn(*step, "render.sample_distance", 0.0, HUGE_VAL, true);
+      }
+      if (const Json* tolerance = Optional(*render, "tolerance"))
+      {
+        this->Tolerance = NumberIn(*tolerance, "render.tolerance", 1e-6, 255.0);
       }
     }
   }
@@ -468,7 +488,8 @@ bool vtkCurvilinearScene::LoadGrid()
     std::string names;
     for (int a = 0; a < attributes->GetNumberOfArrays(); ++a)
     {
-      names += (a ? ", '" : "'") + std::string(attributes->GetArrayName(a) ? attributes->GetArrayName(a) : "") + "'";
+      names += (a ? ", '" : "'") +
+        std::string(attributes->GetArrayName(a) ? attributes->GetArrayName(a) : "") + "'";
     }
     this->ErrorMessage = "grid file '" + file + "' has no " + (cells ? "cell" : "point") +
       (this->ArrayName.empty() ? std::string(" scalars") : " array '" + this->ArrayName + "'") +
@@ -478,7 +499,8 @@ bool vtkCurvilinearScene::LoadGrid()
   if (array->GetNumberOfComponents() != 1)
   {
     this->ErrorMessage = "array '" + this->ArrayName + "' in '" + file + "' has " +
-      std::to_string(array->GetNumberOfComponents()) + " components; a scene renders a scalar array";
+      std::to_string(array->GetNumberOfComponents()) +
+      " components; a scene renders a scalar array";
     return false;
   }
   this->Grid = grid;
@@ -489,19 +511,6 @@ bool vtkCurvilinearScene::LoadGrid()
 vtkStructuredGrid* vtkCurvilinearScene::GetGrid()
 {
   return this->Grid;
-}
-
-//------------------------------------------------------------------------------
-void vtkCurvilinearScene::Configure(vtkCurvilinearRayCaster* caster)
-{
-  caster->SetInputData(this->Grid);
-  caster->SetArrayName(this->ArrayName.c_str());
-  caster->SetArrayAssociation(this->ArrayAssociation);
-  caster->SetArrayComponent(0);
-  caster->SetVolumeProperty(this->Property);
-  caster->SetCamera(this->Camera);
-  caster->SetImageSize(this->ImageSize[0], this->ImageSize[1]);
-  caster->SetSampleDistance(this->SampleDistance);
 }
 
 //------------------------------------------------------------------------------
@@ -518,6 +527,7 @@ void vtkCurvilinearScene::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Background: " << this->Background[0] << ", " << this->Background[1] << ", "
      << this->Background[2] << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
+  os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "Camera: " << this->Camera.Get() << "\n";
   os << indent << "Property: " << this->Property.Get() << "\n";
   os << indent << "Grid: " << this->Grid.Get() << "\n";

@@ -1,12 +1,15 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkCurvilinearScene
  * @brief   A render description in the project's scene JSON (version 1), checked.
  *
- * Reads the scene format of `scene-format.md`: which grid file and array to render, image
+ * Reads the scene format of `Docs/scene-format.md`: which grid file and array to render, image
  * size and background, camera (VTK conventions), colour and opacity transfer functions
  * with their unit distance, Phong shading coefficients and the sample distance. The same
  * scene is rendered by the command-line renderer, the tests and the reference renderer,
- * so that images can be compared pixel by pixel.
+ * so that images can be compared pixel by pixel. A program hands the parsed scene to its
+ * renderer through the getters below (the scene knows no renderer).
  *
  * Checking is strict because a typo must not silently change a render: unknown keys,
  * wrong types, values out of range, transfer function rows out of order, zero or absurd
@@ -18,14 +21,13 @@
 #define vtkCurvilinearScene_h
 
 #include "vtkCurvilinearVolumeIOModule.h" // for export macro
+#include "vtkNew.h"                       // for members
 #include "vtkObject.h"
-#include "vtkNew.h"          // for members
 #include "vtkSmartPointer.h" // for members
 
 #include <string> // for std::string
 
 class vtkCamera;
-class vtkCurvilinearRayCaster;
 class vtkStructuredGrid;
 class vtkVolumeProperty;
 
@@ -46,9 +48,6 @@ public:
   bool LoadGrid();
   vtkStructuredGrid* GetGrid();
 
-  /// Hands grid, array, property, camera, image size and sample distance to a ray caster.
-  void Configure(vtkCurvilinearRayCaster* caster);
-
   const std::string& GetErrorMessage() const { return this->ErrorMessage; }
 
   ///@{
@@ -60,10 +59,13 @@ public:
   const std::string& GetArrayName() const { return this->ArrayName; }
   /// vtkDataObject::FIELD_ASSOCIATION_POINTS or FIELD_ASSOCIATION_CELLS.
   int GetArrayAssociation() const { return this->ArrayAssociation; }
-  const int* GetImageSize() const { return this->ImageSize; }
-  const double* GetBackground() const { return this->Background; }
+  const int* GetImageSize() const VTK_SIZEHINT(2) { return this->ImageSize; }
+  const double* GetBackground() const VTK_SIZEHINT(3) { return this->Background; }
   /// 0 when the scene leaves the sample distance to the renderer.
   double GetSampleDistance() const { return this->SampleDistance; }
+  /// render.tolerance: the error accepted, in 1/255 of premultiplied RGBA (0 when the
+  /// scene leaves it to the renderer's default).
+  double GetTolerance() const { return this->Tolerance; }
   vtkCamera* GetCamera() { return this->Camera; }
   vtkVolumeProperty* GetVolumeProperty() { return this->Property; }
   ///@}
@@ -85,6 +87,7 @@ private:
   int ImageSize[2] = { 512, 512 };
   double Background[3] = { 0.0, 0.0, 0.0 };
   double SampleDistance = 0.0;
+  double Tolerance = 0.0;
   vtkNew<vtkCamera> Camera;
   vtkNew<vtkVolumeProperty> Property;
   vtkSmartPointer<vtkStructuredGrid> Grid;

@@ -1,8 +1,10 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // XML structured grid reader whose expat parser has reparse deferral off (see the header).
 #include "vtkCurvilinearXMLStructuredGridReader.h"
 
 #include "vtkBase64Utilities.h"
-#include "vtkCurvilinearRayCaster.h"
+#include "vtkCurvilinearSystem.h"
 #include "vtkObjectFactory.h"
 #include "vtkXMLDataElement.h"
 #include "vtkXMLDataParser.h"
@@ -61,7 +63,8 @@ bool ReadBlockHeader(const std::string& path, long long position, bool base64, i
   {
     // The header is encoded on its own: 4 characters for each 3 bytes, the last padded.
     std::vector<unsigned char> text((size + 2) / 3 * 4);
-    if (!file.read(reinterpret_cast<char*>(text.data()), static_cast<std::streamsize>(text.size())) ||
+    if (!file.read(
+          reinterpret_cast<char*>(text.data()), static_cast<std::streamsize>(text.size())) ||
       vtkBase64Utilities::DecodeSafely(text.data(), text.size(), bytes.data(), size) < size)
     {
       return false;
@@ -122,24 +125,22 @@ int vtkCurvilinearXMLStructuredGridReader::ReadPiece(vtkXMLDataElement* ePiece)
     if (piece[2 * a] < whole[2 * a] || piece[2 * a + 1] > whole[2 * a + 1] ||
       piece[2 * a] > piece[2 * a + 1])
     {
-      vtkErrorMacro("piece extent " << piece[0] << " " << piece[1] << " " << piece[2] << " "
-                                    << piece[3] << " " << piece[4] << " " << piece[5]
-                                    << " is empty or outside the whole extent " << whole[0]
-                                    << " " << whole[1] << " " << whole[2] << " " << whole[3]
-                                    << " " << whole[4] << " " << whole[5]);
+      vtkErrorMacro("piece extent "
+        << piece[0] << " " << piece[1] << " " << piece[2] << " " << piece[3] << " " << piece[4]
+        << " " << piece[5] << " is empty or outside the whole extent " << whole[0] << " "
+        << whole[1] << " " << whole[2] << " " << whole[3] << " " << whole[4] << " " << whole[5]);
       return 0;
     }
     points *= static_cast<long long>(whole[2 * a + 1]) - whole[2 * a] + 1;
   }
   // The output is allocated for the whole extent: 3 floats per point at the very least.
-  const long long limit = vtkCurvilinearRayCaster::GetMemoryLimit();
+  const long long limit = vtkCurvilinearSystem::GetMemoryLimit();
   if (points > limit / 12)
   {
-    vtkErrorMacro("the whole extent has " << points << " points, whose coordinates alone need "
-                                          << vtkCurvilinearRayCaster::FormatBytes(12 * points)
-                                          << " (as float), more than the "
-                                          << vtkCurvilinearRayCaster::FormatBytes(limit)
-                                          << " this process may still allocate");
+    vtkErrorMacro("the whole extent has "
+      << points << " points, whose coordinates alone need "
+      << vtkCurvilinearSystem::FormatBytes(12 * points) << " (as float), more than the "
+      << vtkCurvilinearSystem::FormatBytes(limit) << " this process may still allocate");
     return 0;
   }
   // VTK replaces, and frees, an array when another of the same name follows, and then
@@ -223,12 +224,13 @@ int vtkCurvilinearXMLStructuredGridReader::ReadPiece(vtkXMLDataElement* ePiece)
           8.0 * (std::string(section) == "CellData" ? cells : points) * std::max(1, components);
         std::vector<unsigned long long> words;
         const double available = (fileSize - position) * (base64 ? 0.75 : 1.0);
-        bool fits = ReadBlockHeader(this->FileName, position, base64, wordSize, bigEndian, 3, words);
+        bool fits =
+          ReadBlockHeader(this->FileName, position, base64, wordSize, bigEndian, 3, words);
         const double blocks = fits ? static_cast<double>(words[0]) : 0.0;
         const double uncompressed =
           blocks == 0.0 ? 0.0 : (blocks - 1.0) * words[1] + (words[2] ? words[2] : words[1]);
         fits = fits && (3.0 + blocks) * wordSize <= available &&
-          words[1] <= vtkCurvilinearRayCaster::GetMemoryLimit() / 4.0 && uncompressed <= arrayBytes;
+          words[1] <= vtkCurvilinearSystem::GetMemoryLimit() / 4.0 && uncompressed <= arrayBytes;
         double compressed = 0.0;
         if (fits)
         {

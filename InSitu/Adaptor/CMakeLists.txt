@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 # CurvilinearVolume::InSitu: the Catalyst adaptor, the steering file and the C API.
 set(classes
   vtkCurvilinearInSituAdaptor

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 /*
  * Curvilinear Volume in situ: the C API a simulation calls, in four steps.
  *
@@ -123,8 +125,8 @@ extern "C"
     cv_insitu_context* context, const char* file_name);
 
   /** For the Fortran binding: cv_insitu_initialize with a Fortran MPI communicator. */
-  VTKCURVILINEARVOLUMEINSITU_EXPORT int cv_insitu_initialize_fortran(const char* script,
-    MPI_Fint comm, const char* steering_file, cv_insitu_context** context);
+  VTKCURVILINEARVOLUMEINSITU_EXPORT int cv_insitu_initialize_fortran(
+    const char* script, MPI_Fint comm, const char* steering_file, cv_insitu_context** context);
 
 #ifdef __cplusplus
 }

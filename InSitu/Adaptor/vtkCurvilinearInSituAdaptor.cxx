@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The Catalyst adaptor (see the header): wraps the simulation's arrays, runs the scripts.
 // No rendering and no copies of the simulation's data here.
 #include "vtkCurvilinearInSituAdaptor.h"
@@ -38,8 +40,7 @@ namespace
 {
 double Now()
 {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-    .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 /// The channel the scripts' TrivialProducer(registrationName="input") receives.
@@ -231,7 +232,10 @@ bool vtkCurvilinearInSituAdaptor::SetGrid(const int globalDimensions[3], const i
   }
   if (!x || !y || !z)
   {
-    return this->Fail(std::string("SetGrid: null pointer for the ") + (!x ? "x" : !y ? "y" : "z") +
+    return this->Fail(std::string("SetGrid: null pointer for the ") +
+      (!x      ? "x"
+          : !y ? "y"
+               : "z") +
       " coordinates");
   }
   const vtkIdType points = static_cast<vtkIdType>(dimensions[0]) * dimensions[1] * dimensions[2];
@@ -269,8 +273,8 @@ bool vtkCurvilinearInSituAdaptor::SetInterleavedGrid(const int globalDimensions[
 }
 
 //------------------------------------------------------------------------------
-void vtkCurvilinearInSituAdaptor::SetBlock(const int offset[3], const int dimensions[3],
-  const int ghostLayers[6], vtkDataArray* coordinates)
+void vtkCurvilinearInSituAdaptor::SetBlock(
+  const int offset[3], const int dimensions[3], const int ghostLayers[6], vtkDataArray* coordinates)
 {
   const vtkIdType points = coordinates->GetNumberOfTuples();
   vtkNew<vtkPoints> grid;
@@ -287,9 +291,8 @@ void vtkCurvilinearInSituAdaptor::SetBlock(const int offset[3], const int dimens
   {
     // A point is a ghost when it lies in a ghost layer along any axis; a cell belongs to
     // the owner of its lowest corner.
-    auto isGhost = [&](int a, int index) {
-      return index < ghostLayers[2 * a] || index >= dimensions[a] - ghostLayers[2 * a + 1];
-    };
+    auto isGhost = [&](int a, int index)
+    { return index < ghostLayers[2 * a] || index >= dimensions[a] - ghostLayers[2 * a + 1]; };
     vtkNew<vtkUnsignedCharArray> pointGhosts;
     pointGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
     pointGhosts->SetNumberOfValues(points);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Steering file: process 0 reads, everyone parses the same text (see the header). No
 // Catalyst and no rendering here, so it is testable on its own.
 #include "vtkCurvilinearSteeringFile.h"

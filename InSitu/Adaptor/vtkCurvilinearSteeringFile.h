@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkCurvilinearSteeringFile
  * @brief   Parameters a user changes while a simulation runs, read from a small text file.

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 # The example simulation: C++ and MPI, instrumented only through the C API.
 add_executable(cvplume cvplume.cxx PlumeModel.cxx)
 target_link_libraries(cvplume PRIVATE CurvilinearVolume::InSitu MPI::MPI_C)

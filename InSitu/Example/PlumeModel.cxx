@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The example's advection-diffusion solver (see PlumeModel.h). No VTK here.
 #include "PlumeModel.h"
 
@@ -37,8 +39,8 @@ PlumeModel::PlumeModel(const PlumeSettings& settings, MPI_Comm comm)
   this->Dx = this->Settings.Length / (global[0] - 1);
   this->Dy = this->Settings.Width / (global[1] - 1);
   const long long count = static_cast<long long>(this->Local[0]) * this->Local[1] * this->Local[2];
-  for (auto* array : { &this->XCoordinates, &this->YCoordinates, &this->ZCoordinates,
-         &this->Height, &this->Source, &this->Concentration, &this->Next })
+  for (auto* array : { &this->XCoordinates, &this->YCoordinates, &this->ZCoordinates, &this->Height,
+         &this->Source, &this->Concentration, &this->Next })
   {
     array->assign(static_cast<std::size_t>(count), 0.0);
   }
@@ -81,13 +83,16 @@ PlumeModel::PlumeModel(const PlumeSettings& settings, MPI_Comm comm)
       for (int i = 0; i < this->Local[0]; ++i)
       {
         const long long id = this->Id(i, j, k);
-        const double below = k > 0 ? this->ZCoordinates[id] - this->ZCoordinates[this->Id(i, j, k - 1)] : 0.0;
-        const double above =
-          k + 1 < this->Local[2] ? this->ZCoordinates[this->Id(i, j, k + 1)] - this->ZCoordinates[id] : 0.0;
+        const double below =
+          k > 0 ? this->ZCoordinates[id] - this->ZCoordinates[this->Id(i, j, k - 1)] : 0.0;
+        const double above = k + 1 < this->Local[2]
+          ? this->ZCoordinates[this->Id(i, j, k + 1)] - this->ZCoordinates[id]
+          : 0.0;
         const double width = 0.5 * (below + above);
         const double vertical =
           kz * ((below > 0.0 ? 1.0 / below : 0.0) + (above > 0.0 ? 1.0 / above : 0.0)) / width;
-        largest = std::max(largest, 2.0 * kh / (this->Dx * this->Dx) + 2.0 * kh / (this->Dy * this->Dy) + vertical);
+        largest = std::max(
+          largest, 2.0 * kh / (this->Dx * this->Dx) + 2.0 * kh / (this->Dy * this->Dy) + vertical);
       }
     }
   }
@@ -100,9 +105,8 @@ double PlumeModel::TerrainHeight(double x, double y) const
 {
   // A valley with two hills in the plume's path and a ridge along the north side.
   const double u = x / this->Settings.Length, v = y / this->Settings.Width;
-  auto bump = [](double du, double dv, double radius) {
-    return std::exp(-(du * du + dv * dv) / (radius * radius));
-  };
+  auto bump = [](double du, double dv, double radius)
+  { return std::exp(-(du * du + dv * dv) / (radius * radius)); };
   return 50.0 + 380.0 * bump(u - 0.45, v - 0.50, 0.14) + 260.0 * bump(u - 0.74, v - 0.36, 0.10) +
     300.0 * std::exp(-std::pow((v - 0.9) / 0.1, 2.0)) * (0.7 + 0.3 * std::cos(2.0 * Pi * 2.0 * u)) +
     25.0 * std::sin(2.0 * Pi * 2.5 * u) * std::sin(2.0 * Pi * 1.5 * v);
@@ -151,11 +155,13 @@ double PlumeModel::Step()
         const double south = j > 0 ? c[this->Id(i, j - 1, k)] : c[id];
         const double north = j + 1 < this->Local[1] ? c[this->Id(i, j + 1, k)] : c[id];
         const double u = this->WindAt(id);
-        const double v = 0.15 * u * std::sin(2.0 * Pi * this->XCoordinates[id] / this->Settings.Length);
+        const double v =
+          0.15 * u * std::sin(2.0 * Pi * this->XCoordinates[id] / this->Settings.Length);
         const double advection = (u >= 0.0 ? u * (c[id] - west) : u * (east - c[id])) / this->Dx +
           (v >= 0.0 ? v * (c[id] - south) : v * (north - c[id])) / this->Dy;
-        const double horizontal = kh * ((east - 2.0 * c[id] + west) / (this->Dx * this->Dx) +
-                                         (north - 2.0 * c[id] + south) / (this->Dy * this->Dy));
+        const double horizontal = kh *
+          ((east - 2.0 * c[id] + west) / (this->Dx * this->Dx) +
+            (north - 2.0 * c[id] + south) / (this->Dy * this->Dy));
         double up = 0.0, down = 0.0, below = 0.0, above = 0.0;
         if (k + 1 < this->Local[2])
         {
@@ -184,12 +190,14 @@ void PlumeModel::ExchangeGhosts()
 {
   const int plane = this->Local[1] * this->Local[2];
   std::vector<double> send(static_cast<std::size_t>(plane)), receive(send.size());
-  auto pack = [&](int i) {
+  auto pack = [&](int i)
+  {
     for (int k = 0, n = 0; k < this->Local[2]; ++k)
       for (int j = 0; j < this->Local[1]; ++j, ++n)
         send[n] = this->Concentration[this->Id(i, j, k)];
   };
-  auto unpack = [&](int i) {
+  auto unpack = [&](int i)
+  {
     for (int k = 0, n = 0; k < this->Local[2]; ++k)
       for (int j = 0; j < this->Local[1]; ++j, ++n)
         this->Concentration[this->Id(i, j, k)] = receive[n];

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The example simulation's physics: a pollutant emitted from a stack, carried by the wind
 // and diffusing over hilly terrain, on a terrain-following grid split over MPI ranks in
 // slabs along x (east). Plain C++ and MPI: it knows nothing of VTK or Catalyst, only the
@@ -19,13 +21,13 @@
 /// Size of the domain and physical constants of the example.
 struct PlumeSettings
 {
-  int Dimensions[3] = { 67, 47, 37 }; ///< grid points east, north, up
-  double Length = 6600.0;             ///< domain east-west (m)
-  double Width = 4600.0;              ///< domain north-south (m)
-  double Top = 2000.0;                ///< height of the grid's top (m)
-  double Stretching = 2.5;            ///< layers crowd towards the ground
-  double WindSpeed = 8.0;             ///< wind at the top of the boundary layer (m/s)
-  double EmissionRate = 1.0;          ///< stack source strength (relative)
+  int Dimensions[3] = { 67, 47, 37 };  ///< grid points east, north, up
+  double Length = 6600.0;              ///< domain east-west (m)
+  double Width = 4600.0;               ///< domain north-south (m)
+  double Top = 2000.0;                 ///< height of the grid's top (m)
+  double Stretching = 2.5;             ///< layers crowd towards the ground
+  double WindSpeed = 8.0;              ///< wind at the top of the boundary layer (m/s)
+  double EmissionRate = 1.0;           ///< stack source strength (relative)
   double HorizontalDiffusivity = 30.0; ///< m^2/s
   double VerticalDiffusivity = 5.0;    ///< m^2/s
 };
@@ -88,8 +90,8 @@ private:
   double DiffusionStep = 0.0; ///< stable step of the diffusion terms (global)
   std::vector<double> XCoordinates, YCoordinates, ZCoordinates;
   std::vector<double> Interleaved;
-  std::vector<double> Height;      ///< height above ground of each point
-  std::vector<double> Source;      ///< emission pattern (per unit rate)
+  std::vector<double> Height; ///< height above ground of each point
+  std::vector<double> Source; ///< emission pattern (per unit rate)
   std::vector<double> Concentration, Next;
 };
 

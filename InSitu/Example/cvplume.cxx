@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // cvplume: the example simulation instrumented with the four in-situ calls
 // (CurvilinearInSitu.h): initialise, hand over grid and field, execute every step,
 // finalise. Everything about VTK and Catalyst stays behind that API; this file shows all
@@ -19,8 +21,7 @@ namespace
 {
 double Now()
 {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-    .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 struct Options
@@ -63,7 +64,8 @@ bool Parse(int argc, char** argv, Options& options)
   for (int n = 1; n < argc; ++n)
   {
     const std::string arg = argv[n];
-    auto need = [&](int count) {
+    auto need = [&](int count)
+    {
       if (n + count >= argc)
       {
         std::fprintf(stderr, "cvplume: %s needs %d value(s)\n%s", arg.c_str(), count, Usage);
@@ -148,7 +150,8 @@ void ConfigureDefaultScript(const Options& options)
   setenv("CV_INSITU_EVERY", std::to_string(options.Every).c_str(), 1);
   if (options.Size[0] > 0 && options.Size[1] > 0)
   {
-    const std::string size = std::to_string(options.Size[0]) + " " + std::to_string(options.Size[1]);
+    const std::string size =
+      std::to_string(options.Size[0]) + " " + std::to_string(options.Size[1]);
     setenv("CV_INSITU_SIZE", size.c_str(), 1);
   }
   if (!options.Live.empty())
@@ -165,14 +168,16 @@ void Steer(cv_insitu_context* insitu, PlumeModel& model, long long step, int ran
     value != model.GetWindSpeed())
   {
     if (rank == 0)
-      std::printf("steering: after step %lld wind_speed %g -> %g\n", step, model.GetWindSpeed(), value);
+      std::printf(
+        "steering: after step %lld wind_speed %g -> %g\n", step, model.GetWindSpeed(), value);
     model.SetWindSpeed(value);
   }
   if (cv_insitu_get_parameter(insitu, "emission_rate", &value) == CV_INSITU_OK &&
     value != model.GetEmissionRate())
   {
     if (rank == 0)
-      std::printf("steering: after step %lld emission_rate %g -> %g\n", step, model.GetEmissionRate(), value);
+      std::printf(
+        "steering: after step %lld emission_rate %g -> %g\n", step, model.GetEmissionRate(), value);
     model.SetEmissionRate(value);
   }
 }
@@ -221,9 +226,8 @@ int main(int argc, char** argv)
     ((options.Interleaved
          ? cv_insitu_set_grid_interleaved(insitu, model.GlobalDimensions(), model.Offset(),
              model.Dimensions(), model.GhostLayers(), model.XYZ())
-         : cv_insitu_set_grid(insitu, model.GlobalDimensions(), model.Offset(),
-             model.Dimensions(), model.GhostLayers(), model.X(), model.Y(), model.Z())) !=
-        CV_INSITU_OK ||
+         : cv_insitu_set_grid(insitu, model.GlobalDimensions(), model.Offset(), model.Dimensions(),
+             model.GhostLayers(), model.X(), model.Y(), model.Z())) != CV_INSITU_OK ||
       cv_insitu_set_field(insitu, "conc", CV_INSITU_POINTS, model.GetConcentration(),
         model.NumberOfPoints()) != CV_INSITU_OK))
   {
@@ -263,9 +267,9 @@ int main(int argc, char** argv)
       Steer(insitu, model, step, rank);
       if (step == options.DumpStep)
       {
-        const std::string name = ranks == 1
-          ? options.Dump
-          : options.Dump.substr(0, options.Dump.rfind(".vts")) + "_" + std::to_string(rank) + ".vts";
+        const std::string name = ranks == 1 ? options.Dump
+                                            : options.Dump.substr(0, options.Dump.rfind(".vts")) +
+            "_" + std::to_string(rank) + ".vts";
         if (cv_insitu_write_block(insitu, name.c_str()) != CV_INSITU_OK)
           std::fprintf(stderr, "cvplume: %s\n", cv_insitu_last_error());
       }
@@ -291,8 +295,10 @@ int main(int argc, char** argv)
     const double perStep = options.Steps > 0 ? times[1] / options.Steps : 0.0;
     const double perFrame = processed > 0 ? times[1] / processed : 0.0;
     std::printf("cvplume summary: %d rank(s), grid %d x %d x %d\n", ranks,
-      options.Settings.Dimensions[0], options.Settings.Dimensions[1], options.Settings.Dimensions[2]);
-    std::printf("  steps %lld, simulated time %.1f s, wall time %.3f s\n", options.Steps, simulated, wall);
+      options.Settings.Dimensions[0], options.Settings.Dimensions[1],
+      options.Settings.Dimensions[2]);
+    std::printf(
+      "  steps %lld, simulated time %.1f s, wall time %.3f s\n", options.Steps, simulated, wall);
     std::printf("  simulation %.3f s (%.2f ms per step)\n", times[0],
       options.Steps > 0 ? 1000.0 * times[0] / options.Steps : 0.0);
     std::printf("  in situ %.3f s: %.2f ms per step; Catalyst ran on %lld step(s) (the first "

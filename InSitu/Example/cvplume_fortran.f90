@@ -1,3 +1,5 @@
+! SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+! SPDX-License-Identifier: BSD-3-Clause
 ! cvplume_fortran: a short Fortran driver of the in-situ API (module curvilinear_insitu).
 ! A puff of pollutant drifts east over a hill on a terrain-following grid, split over the
 ! MPI ranks in slabs along x with one ghost plane towards each neighbour; the field is

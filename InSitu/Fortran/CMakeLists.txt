@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 # The Fortran binding (module curvilinear_insitu) as a small library over the C API.
 add_library(CurvilinearVolumeInSituFortran CurvilinearInSitu.f90)
 target_link_libraries(CurvilinearVolumeInSituFortran PUBLIC CurvilinearVolume::InSitu)

@@ -1,3 +1,5 @@
+! SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+! SPDX-License-Identifier: BSD-3-Clause
 ! Fortran binding of the in-situ API (iso_c_binding over CurvilinearInSitu.h).
 !
 ! The four calls: cv_insitu_initialize, cv_insitu_set_grid + cv_insitu_set_field,

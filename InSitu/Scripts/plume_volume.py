@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 # script-version: 2
 """Catalyst (version 2) script of the example simulation: shows the pollutant
 concentration "conc" of the channel "input" with the "Curvilinear Volume" representation

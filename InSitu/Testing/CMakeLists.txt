@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Tests of the in-situ module (ctest labels: InSitu). The image tests need a display
 # (scripts/run-tests.sh runs ctest under Xvfb) and skip (exit 125) without one.
 add_executable(TestCurvilinearInSituAPI TestCurvilinearInSituAPI.c)
@@ -26,9 +28,6 @@ if (TARGET cvplume_fortran)
 endif ()
 
 foreach (_cv_case IN ITEMS serial mpi fortran steering live)
-  add_test(NAME InSitu.${_cv_case}
-    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_insitu.py" ${_cv_case})
-  set_tests_properties(InSitu.${_cv_case} PROPERTIES
-    LABELS InSitu TIMEOUT 180 SKIP_RETURN_CODE 125
-    ENVIRONMENT "${_cv_insitu_env}")
+  curvilinear_add_python_test(InSitu.${_cv_case} test_insitu.py ${_cv_case}
+    LABELS InSitu TIMEOUT 180 ENVIRONMENT ${_cv_insitu_env})
 endforeach ()

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 /* The C API's error paths and a short successful run (CurvilinearInSitu.h), in C, as a
    simulation would call it. Catalyst runs a script that renders nothing
    (empty_pipeline.py), so no display is needed. Every failing call must return the
@@ -23,8 +25,8 @@ static void expect(int status, int expected, const char* words, const char* what
     good = good && message[0] == '\0';
   else
     good = good && message[0] != '\0' && (!words || strstr(message, words));
-  printf("%s %s: status %d (expected %d) \"%s\"\n", good ? "ok  " : "FAIL", what, status,
-    expected, message);
+  printf("%s %s: status %d (expected %d) \"%s\"\n", good ? "ok  " : "FAIL", what, status, expected,
+    message);
   failures += !good;
 }
 
@@ -45,7 +47,14 @@ int main(int argc, char** argv)
   fclose(file);
 
   /* A small block: 6 x 5 x 4 points, offset 3 in a 12 x 5 x 4 grid, one ghost plane below. */
-  enum { NI = 6, NJ = 5, NK = 4, POINTS = NI * NJ * NK, CELLS = (NI - 1) * (NJ - 1) * (NK - 1) };
+  enum
+  {
+    NI = 6,
+    NJ = 5,
+    NK = 4,
+    POINTS = NI * NJ * NK,
+    CELLS = (NI - 1) * (NJ - 1) * (NK - 1)
+  };
   static double x[POINTS], y[POINTS], z[POINTS], conc[POINTS], cellValues[CELLS];
   for (int n = 0; n < POINTS; ++n)
   {
@@ -63,8 +72,10 @@ int main(int argc, char** argv)
     CV_INSITU_ERROR_NULL_POINTER, "context is NULL", "set_grid without context");
   expect(cv_insitu_set_field(NULL, "conc", CV_INSITU_POINTS, conc, POINTS),
     CV_INSITU_ERROR_NULL_POINTER, "context is NULL", "set_field without context");
-  expect(cv_insitu_execute(NULL, 1, 0.0), CV_INSITU_ERROR_NULL_POINTER, "context", "execute without context");
-  expect(cv_insitu_finalize(&none), CV_INSITU_ERROR_NULL_POINTER, "context", "finalize without context");
+  expect(cv_insitu_execute(NULL, 1, 0.0), CV_INSITU_ERROR_NULL_POINTER, "context",
+    "execute without context");
+  expect(
+    cv_insitu_finalize(&none), CV_INSITU_ERROR_NULL_POINTER, "context", "finalize without context");
   expect(cv_insitu_finalize(NULL), CV_INSITU_ERROR_NULL_POINTER, "NULL", "finalize(NULL)");
 
   /* Initialise with bad arguments. */
@@ -80,8 +91,8 @@ int main(int argc, char** argv)
     CV_INSITU_ERROR_NULL_POINTER, "script 0", "initialize with a NULL script");
   expect(cv_insitu_initialize(scripts, 1, MPI_COMM_WORLD, NULL, NULL), CV_INSITU_ERROR_NULL_POINTER,
     "context", "initialize without a place for the context");
-  expect(cv_insitu_initialize(missing, 1, MPI_COMM_WORLD, NULL, &context),
-    CV_INSITU_ERROR_ARGUMENT, "cannot read", "initialize with a missing script");
+  expect(cv_insitu_initialize(missing, 1, MPI_COMM_WORLD, NULL, &context), CV_INSITU_ERROR_ARGUMENT,
+    "cannot read", "initialize with a missing script");
 
   /* Initialise properly. */
   expect(cv_insitu_initialize(scripts, 1, MPI_COMM_WORLD, steering, &context), CV_INSITU_OK, NULL,
@@ -105,9 +116,10 @@ int main(int argc, char** argv)
     "value", "get_parameter without a place for the value");
 
   /* Out of order: fields and steps need a grid. */
-  expect(cv_insitu_execute(context, 1, 0.0), CV_INSITU_ERROR_ORDER, "set_grid", "execute before set_grid");
-  expect(cv_insitu_set_field(context, "conc", CV_INSITU_POINTS, conc, POINTS), CV_INSITU_ERROR_ORDER,
-    "before SetGrid", "set_field before set_grid");
+  expect(cv_insitu_execute(context, 1, 0.0), CV_INSITU_ERROR_ORDER, "set_grid",
+    "execute before set_grid");
+  expect(cv_insitu_set_field(context, "conc", CV_INSITU_POINTS, conc, POINTS),
+    CV_INSITU_ERROR_ORDER, "before SetGrid", "set_field before set_grid");
   expect(cv_insitu_write_block(context, block), CV_INSITU_ERROR_ORDER, "set_grid",
     "write_block before set_grid");
 
@@ -149,7 +161,8 @@ int main(int argc, char** argv)
   expect(cv_insitu_set_field(context, "conc", CV_INSITU_POINTS, NULL, POINTS),
     CV_INSITU_ERROR_NULL_POINTER, "null pointer", "set_field with values NULL");
   expect(cv_insitu_set_field(context, "conc", CV_INSITU_POINTS, conc, POINTS - 1),
-    CV_INSITU_ERROR_SIZE, "119 values but the block has 120 points", "set_field with a short array");
+    CV_INSITU_ERROR_SIZE, "119 values but the block has 120 points",
+    "set_field with a short array");
   expect(cv_insitu_set_field(context, "conc", CV_INSITU_CELLS, conc, POINTS), CV_INSITU_ERROR_SIZE,
     "60 cells", "set_field: point count for a cell field");
   expect(cv_insitu_set_field(context, "conc", 7, conc, POINTS), CV_INSITU_ERROR_ARGUMENT,

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 # script-version: 2
 """A Catalyst script that renders nothing: the C API test runs Catalyst with it, so it
 needs no display. It prints what it receives, which the test checks."""

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """A headless stand-in for the ParaView GUI's Catalyst > Connect (pvpython): listens for
 Catalyst Live on a port, accepts the simulation's connection and reports the channels the
 simulation publishes, as the GUI's Pipeline Browser shows them under "catalyst:". The same

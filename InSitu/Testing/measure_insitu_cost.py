@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Measures the in-situ cost of a 512 x 512 frame against the core's frame time (the
 target of InSitu/README.md: at most the core's frame time + 10%).
 

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Image tests of the in-situ example (cvplume and cvplume_fortran through Catalyst).
 Each case checks numbers, not just exit codes:
 
@@ -81,16 +83,7 @@ def images(folder, names=FRAMES):
 
 def baseline(image, name):
     """Against Baseline/<name>: at most 2/255 anywhere, RMSE at most 0.5/255."""
-    out = os.environ.get("CURVILINEAR_BASELINE_OUT")
-    if out:
-        cv.write_png(image, os.path.join(out, name))
-    path = os.path.join(BASELINES, name)
-    if out and not os.path.isfile(path):
-        print(f"{name}: no baseline yet, written to {out}", flush=True)
-        return
-    cv.check(os.path.isfile(path), f"no baseline {path}")
-    largest, rmse = cv.difference(image, cv.read_png(path), f"{name} against its baseline")
-    cv.check(largest <= 2.0 and rmse <= 0.5, f"{name} differs from its baseline")
+    cv.compare_baseline(image, os.path.splitext(name)[0], 2.0, 0.5, BASELINES)
 
 
 def background():

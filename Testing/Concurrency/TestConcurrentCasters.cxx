@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Concurrency test of vtkCurvilinearRayCaster: several casters render at once from
 // std::threads (each its own grid, or several sharing one read-only grid), each with the
 // threaded vtkSMPTools backend inside; meanwhile one caster is re-rendered while its
@@ -10,6 +12,7 @@
 #include "vtkCellData.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCurvilinearRayCaster.h"
+#include "vtkCurvilinearSystem.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkNew.h"
@@ -39,7 +42,8 @@ using Image = std::vector<float>;
 vtkSmartPointer<vtkStructuredGrid> MakeGrid(int n0, int n1, int n2, bool doubles, bool blanking)
 {
   const int type = doubles ? VTK_DOUBLE : VTK_FLOAT;
-  auto place = [](double u, double v, double w, double* x) {
+  auto place = [](double u, double v, double w, double* x)
+  {
     // An annular sector: curved, non-convex seen from most directions.
     const double angle = 2.5 * u, radius = 1.0 + v;
     x[0] = radius * std::cos(angle);
@@ -217,11 +221,16 @@ int main()
   auto own2 = MakeGrid(7, 12, 5, false, true);
   auto shared = MakeGrid(11, 7, 8, false, false);
   const std::vector<Job> jobs = {
-    { own1, "f", vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkCurvilinearRayCaster::COMPOSITE_BLEND, true },
-    { own2, "c", vtkDataObject::FIELD_ASSOCIATION_CELLS, vtkCurvilinearRayCaster::COMPOSITE_BLEND, false },
-    { shared, "f", vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkCurvilinearRayCaster::COMPOSITE_BLEND, false },
-    { shared, "f", vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkCurvilinearRayCaster::MAXIMUM_INTENSITY_BLEND, false },
-    { shared, "c", vtkDataObject::FIELD_ASSOCIATION_CELLS, vtkCurvilinearRayCaster::COMPOSITE_BLEND, true },
+    { own1, "f", vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkCurvilinearRayCaster::COMPOSITE_BLEND,
+      true },
+    { own2, "c", vtkDataObject::FIELD_ASSOCIATION_CELLS, vtkCurvilinearRayCaster::COMPOSITE_BLEND,
+      false },
+    { shared, "f", vtkDataObject::FIELD_ASSOCIATION_POINTS,
+      vtkCurvilinearRayCaster::COMPOSITE_BLEND, false },
+    { shared, "f", vtkDataObject::FIELD_ASSOCIATION_POINTS,
+      vtkCurvilinearRayCaster::MAXIMUM_INTENSITY_BLEND, false },
+    { shared, "c", vtkDataObject::FIELD_ASSOCIATION_CELLS, vtkCurvilinearRayCaster::COMPOSITE_BLEND,
+      true },
   };
 
   // References: one caster at a time, Sequential backend.
@@ -258,7 +267,7 @@ int main()
   }
 
   // The same renders at once, each caster with the threaded backend inside.
-  const std::string backend = vtkCurvilinearRayCaster::UseThreadedBackend();
+  const std::string backend = vtkCurvilinearSystem::UseThreadedBackend();
   vtkSMPTools::Initialize(2);
   std::cout << "backend " << backend << ", " << vtkSMPTools::GetEstimatedNumberOfThreads()
             << " threads per caster, " << Threads << " render threads\n";
@@ -266,45 +275,49 @@ int main()
   std::vector<std::thread> threads;
   for (int t = 0; t < Threads; ++t)
   {
-    threads.emplace_back([&, t]() {
-      vtkNew<vtkCurvilinearRayCaster> reused; // also re-rendered from view to view
-      for (int round = 0; round < Rounds; ++round)
+    threads.emplace_back(
+      [&, t]()
       {
-        for (int view = 0; view < Views; ++view)
+        vtkNew<vtkCurvilinearRayCaster> reused; // also re-rendered from view to view
+        for (int round = 0; round < Rounds; ++round)
         {
-          const std::size_t j = static_cast<std::size_t>(t + round) % jobs.size();
-          Image image;
-          if (!Render(jobs[j], view, image, (round % 2) ? reused.Get() : nullptr))
+          for (int view = 0; view < Views; ++view)
           {
-            ++failures;
+            const std::size_t j = static_cast<std::size_t>(t + round) % jobs.size();
+            Image image;
+            if (!Render(jobs[j], view, image, (round % 2) ? reused.Get() : nullptr))
+            {
+              ++failures;
+            }
+            else if (image != expected[j][view])
+            {
+              std::cerr << "thread " << t << ": job " << j << " view " << view << " differs\n";
+              ++mismatches;
+            }
           }
-          else if (image != expected[j][view])
-          {
-            std::cerr << "thread " << t << ": job " << j << " view " << view << " differs\n";
-            ++mismatches;
-          }
+        }
+      });
+  }
+  threads.emplace_back(
+    [&]()
+    {
+      ChangingScene scene;
+      vtkNew<vtkCurvilinearRayCaster> caster;
+      for (int s = 0; s < Steps; ++s)
+      {
+        scene.Step(s);
+        Image image;
+        if (!scene.Render(caster, image))
+        {
+          ++failures;
+        }
+        else if (image != expectedSteps[s])
+        {
+          std::cerr << "changing scene: step " << s << " differs from a fresh render\n";
+          ++mismatches;
         }
       }
     });
-  }
-  threads.emplace_back([&]() {
-    ChangingScene scene;
-    vtkNew<vtkCurvilinearRayCaster> caster;
-    for (int s = 0; s < Steps; ++s)
-    {
-      scene.Step(s);
-      Image image;
-      if (!scene.Render(caster, image))
-      {
-        ++failures;
-      }
-      else if (image != expectedSteps[s])
-      {
-        std::cerr << "changing scene: step " << s << " differs from a fresh render\n";
-        ++mismatches;
-      }
-    }
-  });
   for (std::thread& thread : threads)
   {
     thread.join();

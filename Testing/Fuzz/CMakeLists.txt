@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Fuzz targets of every input the project parses (README.md in this folder), and the
 # memory-bound test. Included by CMake/CurvilinearSanitizers.cmake at the end of the
 # top-level CMakeLists.txt, so paths are relative to CMAKE_CURRENT_LIST_DIR.
@@ -46,6 +48,7 @@ function (curvilinear_add_fuzz_target name source)
 endfunction ()
 
 curvilinear_add_fuzz_target(fuzz_scene fuzz_scene.cxx)
+target_include_directories(fuzz_scene PRIVATE "${CMAKE_SOURCE_DIR}/Apps") # CurvilinearSceneCaster.h
 curvilinear_add_fuzz_target(fuzz_grid_vts fuzz_grid_file.cxx CURVILINEAR_FUZZ_FORMAT=1)
 curvilinear_add_fuzz_target(fuzz_grid_legacy fuzz_grid_file.cxx CURVILINEAR_FUZZ_FORMAT=2)
 curvilinear_add_fuzz_target(fuzz_grid_plot3d fuzz_grid_file.cxx CURVILINEAR_FUZZ_FORMAT=3)

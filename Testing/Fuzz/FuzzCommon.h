@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared pieces of the fuzz targets: a reader of fuzz bytes, a small curvilinear test grid
 // and property, a per-process temporary folder, and the check every render must pass (a
 // clear error, or an image without NaN whose alpha is in [0, 1], or an abort once the
@@ -118,13 +120,15 @@ inline const std::string& TemporaryFolder()
       std::abort();
     }
     folder = buffer.data();
-    std::atexit([] {
-      const std::string command = "rm -rf '" + folder + "'";
-      if (std::system(command.c_str()) != 0)
+    std::atexit(
+      []
       {
-        std::fprintf(stderr, "could not remove %s\n", folder.c_str());
-      }
-    });
+        const std::string command = "rm -rf '" + folder + "'";
+        if (std::system(command.c_str()) != 0)
+        {
+          std::fprintf(stderr, "could not remove %s\n", folder.c_str());
+        }
+      });
   }
   return folder;
 }
@@ -132,7 +136,8 @@ inline const std::string& TemporaryFolder()
 inline void WriteFile(const std::string& path, const std::string& bytes)
 {
   FILE* file = std::fopen(path.c_str(), "wb");
-  if (!file || std::fwrite(bytes.data(), 1, bytes.size(), file) != bytes.size() || std::fclose(file))
+  if (!file || std::fwrite(bytes.data(), 1, bytes.size(), file) != bytes.size() ||
+    std::fclose(file))
   {
     std::perror(path.c_str());
     std::abort();
@@ -192,7 +197,8 @@ inline vtkSmartPointer<vtkFloatArray> MakeCellRamp(vtkStructuredGrid* grid, int 
 /// A gently curved nx x ny x nz grid on [0,1]^3 with point array "f" and cell array "c".
 inline vtkSmartPointer<vtkStructuredGrid> MakeTestGrid(int nx, int ny, int nz)
 {
-  auto place = [](double u, double v, double w, double* x) {
+  auto place = [](double u, double v, double w, double* x)
+  {
     x[0] = u + 0.1 * std::sin(3.0 * v);
     x[1] = v + 0.1 * u * w;
     x[2] = w + 0.05 * u * v;
@@ -260,17 +266,19 @@ class Watchdog
 {
 public:
   explicit Watchdog(vtkCurvilinearRayCaster* caster)
-    : Thread([this, caster]() {
-      std::unique_lock<std::mutex> lock(this->Mutex);
-      auto deadline = std::chrono::steady_clock::now() + RenderTimeLimit;
-      // Asks again until the render returns: a render clears the flag when it starts.
-      while (!this->Finished.wait_until(lock, deadline, [this]() { return this->Done; }))
-      {
-        caster->AbortRenderOn();
-        this->Fired = true;
-        deadline += std::chrono::milliseconds(100);
-      }
-    })
+    : Thread(
+        [this, caster]()
+        {
+          std::unique_lock<std::mutex> lock(this->Mutex);
+          auto deadline = std::chrono::steady_clock::now() + RenderTimeLimit;
+          // Asks again until the render returns: a render clears the flag when it starts.
+          while (!this->Finished.wait_until(lock, deadline, [this]() { return this->Done; }))
+          {
+            caster->AbortRenderOn();
+            this->Fired = true;
+            deadline += std::chrono::milliseconds(100);
+          }
+        })
   {
   }
   ~Watchdog()

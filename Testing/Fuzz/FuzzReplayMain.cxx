@@ -1,11 +1,13 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // main() for builds without libFuzzer: runs each file named on the command line, or every
 // file in each folder named, through LLVMFuzzerTestOneInput once. The seed corpora and the
 // regression inputs thereby become ordinary tests of any build (gcc, ASan, TSan, Valgrind).
 // Like libFuzzer's -timeout, an input still running after CURVILINEAR_FUZZ_TIMEOUT seconds
 // (default 60) is a hang: SIGALRM ends the process.
 #include <algorithm>
-#include <cstdlib>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -51,7 +53,8 @@ int main(int argc, char* argv[])
   {
     std::cout << "running " << input.string() << std::endl;
     std::ifstream file(input, std::ios::binary);
-    const std::vector<char> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    const std::vector<char> bytes(
+      (std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
     alarm(seconds);
     LLVMFuzzerTestOneInput(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
     alarm(0);

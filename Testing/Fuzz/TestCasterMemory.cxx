@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Memory of vtkCurvilinearRayCaster against grid and image size (README.md, "Memory").
 //
 //   TestCasterMemory          checks, for grids and images of several sizes, that the
@@ -60,7 +62,8 @@ vtkSmartPointer<vtkStructuredGrid> MakeGrid(int n, bool integers = false)
 {
   const double scale = integers ? 1000.0 : 1.0;
   const int type = integers ? VTK_INT : VTK_FLOAT;
-  auto place = [scale](double u, double v, double w, double* x) {
+  auto place = [scale](double u, double v, double w, double* x)
+  {
     x[0] = scale * (u + 0.1 * std::sin(3.0 * v));
     x[1] = scale * v;
     x[2] = scale * (w + 0.05 * u);
@@ -167,9 +170,9 @@ int Check(bool table)
     int N, Width, Height;
     bool Inside;
   };
-  const Case checked[] = { { 17, 256, 256, false }, { 33, 256, 256, false }, { 65, 256, 256, false },
-    { 33, 64, 64, false }, { 33, 512, 512, false }, { 33, 1024, 1024, false },
-    { 33, 256, 256, true } };
+  const Case checked[] = { { 17, 256, 256, false }, { 33, 256, 256, false },
+    { 65, 256, 256, false }, { 33, 64, 64, false }, { 33, 512, 512, false },
+    { 33, 1024, 1024, false }, { 33, 256, 256, true } };
   const Case larger[] = { { 129, 256, 256, false }, { 193, 256, 256, false },
     { 33, 2048, 2048, false }, { 33, 4096, 4096, false }, { 129, 1024, 1024, false },
     { 65, 512, 512, true }, { 129, 512, 512, true }, { 129, 1024, 1024, true } };
@@ -183,7 +186,8 @@ int Check(bool table)
     const long long cells = c.N - 1, bricks = (cells + 3) / 4;
     const long long exactWithoutVisible = 64 * bricks * bricks * bricks - 32 +
       8 * ((6 * cells * cells + 63) / 64) + 32 * bricks * bricks * bricks;
-    const bool formula = m.AccelerationBytes <= m.Formula && m.AccelerationBytes >= exactWithoutVisible;
+    const bool formula =
+      m.AccelerationBytes <= m.Formula && m.AccelerationBytes >= exactWithoutVisible;
     const long long bound = m.AccelerationBytes + 16 * m.Pixels +
       20 * (12 * cells * cells + 2 * bricks * bricks * bricks) + 64 * 1048576;
     const bool peak = m.PeakGrowth < 0 || m.PeakGrowth <= bound;
@@ -202,7 +206,8 @@ int Check(bool table)
         Measure(c.N, c.Width, c.Height, c.Inside));
     }
   }
-  std::printf("%d of %zu checked sizes out of bounds\n", failures, sizeof(checked) / sizeof(checked[0]));
+  std::printf(
+    "%d of %zu checked sizes out of bounds\n", failures, sizeof(checked) / sizeof(checked[0]));
   return failures == 0 ? 0 : 1;
 }
 

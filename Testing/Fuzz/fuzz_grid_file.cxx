@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Fuzz targets for grid files read by vtkCurvilinearGridFileReader: the bytes are written
 // to a temporary file and read. CURVILINEAR_FUZZ_FORMAT selects the target:
 //   1  fuzz_grid_vts     VTK XML structured grid (.vts)
@@ -36,8 +38,8 @@ void Prepare(Bytes& in, vtkCurvilinearGridFileReader* reader)
   WriteFile(folder + "/input.vtk", in.Rest());
   reader->SetFileName(folder + "/input.vtk");
 #else
-  static const int functions[] = { 100, 110, 111, 112, 113, 120, 130, 140, 144, 153, 163, 170,
-    184, 200, 201, 202, 210, 211, 212, 0, -1, 999 };
+  static const int functions[] = { 100, 110, 111, 112, 113, 120, 130, 140, 144, 153, 163, 170, 184,
+    200, 201, 202, 210, 211, 212, 0, -1, 999 };
   const int mode = in.Byte();
   const size_t split = in.Byte() | (static_cast<size_t>(in.Byte()) << 8);
   const std::string rest = in.Rest();
@@ -49,7 +51,8 @@ void Prepare(Bytes& in, vtkCurvilinearGridFileReader* reader)
     WriteFile(folder + "/input.q", rest.substr(xyz.size()));
   }
   const int function = functions[(mode >> 1) % (sizeof(functions) / sizeof(functions[0]))];
-  reader->SetPlot3DFiles(folder + "/input.xyz", solution ? folder + "/input.q" : std::string(), function);
+  reader->SetPlot3DFiles(
+    folder + "/input.xyz", solution ? folder + "/input.q" : std::string(), function);
 #endif
 }
 } // namespace
@@ -62,9 +65,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   Prepare(in, reader);
   if (!reader->Read())
   {
-    if (reader->GetErrorMessage().empty() || reader->GetOutput())
+    vtkStructuredGrid* empty = reader->GetOutput();
+    if (reader->GetErrorMessage().empty() || empty->GetNumberOfPoints() != 0 ||
+      empty->GetNumberOfCells() != 0)
     {
-      Violation("a failed read must give a message and no grid");
+      Violation("a failed read must give a message and an empty grid");
     }
     // A clear error names the file it is about.
     if (reader->GetErrorMessage().find(TemporaryFolder() + "/input.") == std::string::npos)
@@ -127,9 +132,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   {
     const double center[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
       0.5 * (bounds[4] + bounds[5]) };
-    const double extent = std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4], 1e-30 });
+    const double extent =
+      std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4], 1e-30 });
     camera->SetFocalPoint(center);
-    camera->SetPosition(center[0] + 2.0 * extent, center[1] - 1.5 * extent, center[2] + 1.2 * extent);
+    camera->SetPosition(
+      center[0] + 2.0 * extent, center[1] - 1.5 * extent, center[2] + 1.2 * extent);
   }
   caster->SetCamera(camera);
   caster->SetImageSize(8, 6);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Fuzz target: the scene JSON (vtkCurvilinearScene::ReadString). A scene that parses is
 // rendered: with the grid it names when that is one of the small files this target
 // writes beside it (grid.vts, grid.vtk, grid.xyz + grid.q), otherwise with a built-in
@@ -5,6 +7,7 @@
 // pixels so that large, valid sizes stay fast. A scene must give a clear error or a
 // correct render, never a crash, a hang or a NaN; a scene accepted must say what was
 // read (integers are compared with the JSON itself, so that none is silently truncated).
+#include "CurvilinearSceneCaster.h"
 #include "FuzzCommon.h"
 
 #include "vtkCallbackCommand.h"
@@ -80,7 +83,8 @@ bool NamesOwnFiles(vtkCurvilinearScene* scene, const std::string& folder)
   const std::string prefix = folder + "/";
   if (!scene->GetDataFile().empty())
   {
-    return scene->GetDataFile() == prefix + "grid.vts" || scene->GetDataFile() == prefix + "grid.vtk";
+    return scene->GetDataFile() == prefix + "grid.vts" ||
+      scene->GetDataFile() == prefix + "grid.vtk";
   }
   return scene->GetPlot3DGeometry() == prefix + "grid.xyz" &&
     scene->GetPlot3DSolution() == prefix + "grid.q";
@@ -129,11 +133,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
       }
       return 0;
     }
-    scene->Configure(caster);
+    curvilinear::ConfigureCaster(scene, caster);
   }
   else
   {
-    scene->Configure(caster);
+    curvilinear::ConfigureCaster(scene, caster);
     caster->SetInputData(builtIn);
   }
   const int* requested = scene->GetImageSize();

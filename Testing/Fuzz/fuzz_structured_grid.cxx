@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Fuzz target: any vtkStructuredGrid handed to vtkCurvilinearRayCaster. The bytes build a
 // small grid (dimensions, point type, point counts that may not match the dimensions,
 // NaN/Inf/huge coordinates, collapsed and inverted cells, the rendered array's type,
@@ -186,7 +188,9 @@ void BuildGrid(Bytes& in, Scene& scene)
       continue;
     }
     const bool cellGhosts = kind == 0;
-    auto ghost = in.Pick(8) == 0 ? NewArray(0) : vtkSmartPointer<vtkDataArray>(vtkSmartPointer<vtkUnsignedCharArray>::New());
+    auto ghost = in.Pick(8) == 0
+      ? NewArray(0)
+      : vtkSmartPointer<vtkDataArray>(vtkSmartPointer<vtkUnsignedCharArray>::New());
     ghost->SetName(vtkDataSetAttributes::GhostArrayName());
     const vtkIdType length = Length(in, cellGhosts ? grid->GetNumberOfCells() : expected);
     ghost->SetNumberOfTuples(length);
@@ -215,7 +219,8 @@ void BuildGrid(Bytes& in, Scene& scene)
   }
 }
 
-void ConfigureCaster(Bytes& in, const Scene& scene, vtkCurvilinearRayCaster* caster, vtkCamera* camera)
+void ConfigureCaster(
+  Bytes& in, const Scene& scene, vtkCurvilinearRayCaster* caster, vtkCamera* camera)
 {
   caster->SetInputData(scene.Input);
   caster->SetArrayName(scene.ArrayName.c_str());
@@ -336,7 +341,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   ConfigureCaster(in, scene, caster, camera);
   const bool rendered = RenderAndCheck(caster, true) == Outcome::Rendered;
 
-  auto fresh = [&]() {
+  auto fresh = [&]()
+  {
     auto other = vtkSmartPointer<vtkCurvilinearRayCaster>::New();
     other->AddObserver(vtkCommand::ErrorEvent, ignore);
     other->SetInputData(caster->GetInput());

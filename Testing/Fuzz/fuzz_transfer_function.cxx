@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Fuzz target: transfer functions and shading handed to vtkCurvilinearRayCaster through a
 // vtkVolumeProperty. The bytes give the colour function (RGB or gray; none, one or many
 // nodes; in any order, with duplicate, NaN or infinite scalars and values out of [0, 1];
@@ -16,8 +18,8 @@ using namespace curvilinear_fuzz;
 
 namespace
 {
-constexpr double Scalars[] = { 0.0, 0.25, 0.5, 0.75, 1.0, 0.5, -1.0, 2.0, 1e300, -1e300,
-  HUGE_VAL, -HUGE_VAL, NAN, 1e-310, 0.3333 };
+constexpr double Scalars[] = { 0.0, 0.25, 0.5, 0.75, 1.0, 0.5, -1.0, 2.0, 1e300, -1e300, HUGE_VAL,
+  -HUGE_VAL, NAN, 1e-310, 0.3333 };
 constexpr double Values[] = { 0.0, 0.2, 0.5, 0.8, 1.0, 1.0, -0.5, 1.5, NAN, HUGE_VAL, 1e300, 0.05 };
 constexpr double Shapes[] = { 0.5, 0.0, 0.0, 1.0, 0.25, 0.99, -1.0, NAN };
 
@@ -126,7 +128,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   {
     valid = valid && InUnitRange(v);
   }
-  valid = valid && std::isfinite(property->GetSpecularPower()) && property->GetSpecularPower() >= 0.0;
+  valid =
+    valid && std::isfinite(property->GetSpecularPower()) && property->GetSpecularPower() >= 0.0;
 
   auto camera = MakeTestCamera();
   vtkNew<vtkCallbackCommand> ignore; // errors are expected; the checks read GetErrorMessage()

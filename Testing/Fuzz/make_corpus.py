@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Writes the seed corpora of the fuzz targets into corpus/<target>/ (run with pvpython:
 VTK's writers make the .vts and .vtk seeds). The seeds are committed; run this again only
 to change them. Every seed is small (a few kB at most) and deterministic.
@@ -139,7 +141,8 @@ def plot3d(dims, points, q=None, double=False, records=False, multi=False, iblan
         return mark + payload + mark
 
     header = (record(struct.pack("<i", 1)) if multi else b"") + record(struct.pack("<3i", *dims))
-    coords = b"".join(struct.pack("<%d%s" % (len(points), real), *[p[a] for p in points]) for a in range(3))
+    coords = b"".join(struct.pack("<%d%s" % (len(points), real), *[p[a] for p in points])
+                      for a in range(3))
     if iblank:
         coords += struct.pack("<%di" % len(points), *[1] * len(points))
     xyz = header + record(coords)
@@ -164,7 +167,8 @@ def plot3d_seeds():
         ("multi_iblank", 1, {"q": q, "multi": True, "iblank": True}),
     ]:
         xyz, solution = plot3d(dims, points, **kwargs)
-        write("fuzz_grid_plot3d", name, bytes([mode]) + struct.pack("<H", len(xyz)) + xyz + solution)
+        write("fuzz_grid_plot3d", name,
+              bytes([mode]) + struct.pack("<H", len(xyz)) + xyz + solution)
 
 
 def scene(**changes):
@@ -174,8 +178,9 @@ def scene(**changes):
         "image": {"size": [12, 10], "background": [0.1, 0.1, 0.1]},
         "camera": {"position": [2.5, -1.5, 2.0], "focal_point": [0.5, 0.5, 0.5],
                    "view_up": [0.0, 0.0, 1.0], "view_angle": 35.0},
-        "transfer_function": {"color": [[0.0, 0.0, 0.0, 1.0], [0.5, 0.0, 1.0, 0.0], [1.0, 1.0, 0.0, 0.0]],
-                              "opacity": [[0.0, 0.0], [0.3, 0.2], [1.0, 0.9]], "unit_distance": 0.2},
+        "transfer_function": {
+            "color": [[0.0, 0.0, 0.0, 1.0], [0.5, 0.0, 1.0, 0.0], [1.0, 1.0, 0.0, 0.0]],
+            "opacity": [[0.0, 0.0], [0.3, 0.2], [1.0, 0.9]], "unit_distance": 0.2},
     }
     for path, value in changes.items():
         node = base
@@ -203,7 +208,8 @@ def scene_seeds():
                               transfer_function__unit_distance=None, data__association=None),
         "one_row.json": scene(transfer_function__color=[[0.5, 1.0, 1.0, 1.0]],
                               transfer_function__opacity=[[0.5, 0.5]]),
-        "duplicate_rows.json": scene(transfer_function__opacity=[[0.0, 0.0], [0.5, 0.0], [0.5, 1.0], [1.0, 1.0]]),
+        "duplicate_rows.json": scene(
+            transfer_function__opacity=[[0.0, 0.0], [0.5, 0.0], [0.5, 1.0], [1.0, 1.0]]),
         "inside.json": scene(camera__position=[0.5, 0.4, 0.5], camera__focal_point=[0.6, 1.0, 0.5]),
         "unsorted.json": scene(transfer_function__opacity=[[1.0, 0.0], [0.0, 1.0]]),
         "unknown_key.json": scene(camera__zoom=2.0),

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Groups a fuzz target's findings (libFuzzer artifacts) by where they fail: runs each one
 # again and prints one line per distinct failure (sanitizer summary or failed check, and
 # the first frame in our code), with how many artifacts share it and one example.

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Helpers shared by the integration tests: run the renderer, load its outputs."""
 import json
 import os
@@ -10,7 +12,6 @@ import numpy as np
 CVRENDER = os.environ["CVRENDER"]
 BUILD = os.environ["CURVILINEAR_BUILD"]
 SOURCE = os.environ["CURVILINEAR_SOURCE"]
-SHARED_DATA = os.environ.get("CURVILINEAR_SHARED_DATA", "")
 SKIP = 125
 
 

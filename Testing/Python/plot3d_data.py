@@ -1,10 +1,16 @@
-"""The real PLOT3D datasets of the shared data folder (its README.md) and the view the
-hard-grid tests, the ParaView tests and the benchmark take of them: a perspective camera
-that sees the whole bounding sphere, and density through a transfer function spanning the
-dataset's range. One place, so that all three render the same scene."""
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
+"""The real PLOT3D datasets (Data/Real; its README.md says where they come from) and the
+view the hard-grid tests, the ParaView tests and the benchmark take of them: a perspective
+camera that sees the whole bounding sphere, and density through a transfer function
+spanning the dataset's range. One place, so that all three render the same scene."""
 import os
 
 import numpy as np
+
+# The datasets' folder in the repository.
+FOLDER = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                       "Data", "Real"))
 
 # Files and density range of each dataset.
 DATASETS = {
@@ -13,10 +19,10 @@ DATASETS = {
 }
 
 
-def files(name, data_folder):
-    """(xyz, q) paths of a dataset in the shared data folder (they may be missing)."""
+def files(name):
+    """(xyz, q) paths of a dataset in FOLDER."""
     xyz_name, q_name, _, _ = DATASETS[name]
-    folder = os.path.join(data_folder, name)
+    folder = os.path.join(FOLDER, name)
     return os.path.join(folder, xyz_name), os.path.join(folder, q_name)
 
 

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """The example scene renders: a finite image, a plume that covers part of it, and the
 stats file with the keys the command-line interface promises."""
 import os

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """The VTK modules are usable from Python: the example source, the ray caster and the
 volume mapper are wrapped (package curvilinear_volume). The caster driven from Python
 gives the image the command-line renderer gives for the same scene, and the mapper in a
@@ -84,7 +86,9 @@ grab = vtkWindowToImageFilter()
 grab.SetInput(window)
 grab.SetInputBufferTypeToRGB()
 grab.Update()
-shown = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).reshape(SIZE, SIZE, 3)[::-1] / 255.0
+shown = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())
+shown = shown.reshape(SIZE, SIZE, 3)[::-1] / 255.0
 difference = np.abs(shown - image[..., :3]).max()
-print("mapper window against the caster's colour (black background): largest difference", difference)
+print("mapper window against the caster's colour (black background): largest difference",
+      difference)
 check(difference <= 2.0 / 255, "the mapper shows the caster's image")

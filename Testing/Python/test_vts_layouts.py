@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Every layout VTK's XML writer gives a .vts file reads, and reads the same: ASCII, inline
 binary, appended raw and appended base64 data; no compressor, zlib, LZ4 and LZMA; 32- and
 64-bit headers; both byte orders; one block and many (64-byte blocks). Each file is
@@ -95,7 +97,8 @@ with tempfile.TemporaryDirectory() as folder:
             ("UInt32", "UInt64"), (False, True), (None, 64)):
         if compressor == "None" and block:
             continue  # blocks are a compressor's
-        name = f"{mode}_{compressor}_{header}_{'big' if big_endian else 'little'}_{block or 'default'}"
+        endianness = "big" if big_endian else "little"
+        name = f"{mode}_{compressor}_{header}_{endianness}_{block or 'default'}"
         path = os.path.join(folder, name + ".vts")
         write(data, path, mode, compressor, header, big_endian, block)
         for got, want, array in zip(images(path), expected, ("f", "c")):

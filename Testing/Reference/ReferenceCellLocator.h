@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // ReferenceCellLocator: exhaustive-safe point location in a structured grid for the
 // reference renderer cvreference: every cell whose bounding box contains the point is
 // tested, in order of cell id, and the first (lowest id) that contains it is returned.

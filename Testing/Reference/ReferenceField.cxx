@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Scalar field sampling for the reference renderer (see the header).
 #include "ReferenceField.h"
 
@@ -37,8 +39,8 @@ bool ReferenceField::Initialize(
     : static_cast<vtkDataSetAttributes*>(grid->GetPointData());
   vtkDataArray* array =
     arrayName.empty() ? attributes->GetScalars() : attributes->GetArray(arrayName.c_str());
-  const vtkIdType expected = this->CellData ? this->Locator.GetNumberOfCells()
-                                            : points->GetNumberOfPoints();
+  const vtkIdType expected =
+    this->CellData ? this->Locator.GetNumberOfCells() : points->GetNumberOfPoints();
   if (!array || array->GetNumberOfComponents() != 1 || array->GetNumberOfTuples() != expected)
   {
     error = "the grid has no one-component " + std::string(this->CellData ? "cell" : "point") +

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // ReferenceField: the scalar field of a structured grid as the reference renderer
 // cvreference sees it: where a world point lies (lowest-id cell containing it), whether
 // that cell is blanked, the scalar there (trilinear for point data, constant for cell
@@ -36,8 +38,8 @@ public:
    * or with HIDDENPOINT in the vtkGhostType point array at any corner.
    * False with a message when the grid or the array is unusable.
    */
-  bool Initialize(vtkStructuredGrid* grid, const std::string& arrayName, int association,
-    std::string& error);
+  bool Initialize(
+    vtkStructuredGrid* grid, const std::string& arrayName, int association, std::string& error);
 
   /// The field at p; the gradient only when asked for.
   ReferenceSample Sample(const double p[3], bool withGradient) const;

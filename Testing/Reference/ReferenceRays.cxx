@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Camera rays and box clipping for the reference renderer (see the header).
 #include "ReferenceRays.h"
 
@@ -76,8 +78,8 @@ void ReferenceRays::Ray(int column, int rowFromTop, double origin[3], double dir
 }
 
 //------------------------------------------------------------------------------
-bool ReferenceClipToBox(const double origin[3], const double direction[3],
-  const double bounds[6], double& tEnter, double& tLeave)
+bool ReferenceClipToBox(const double origin[3], const double direction[3], const double bounds[6],
+  double& tEnter, double& tLeave)
 {
   tEnter = 0.0;
   tLeave = std::numeric_limits<double>::infinity();

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // ReferenceRays: the rays of the reference renderer cvreference, one per pixel centre,
 // exactly as scene-format.md defines them, and their clipping to the grid's bounding box.
 //
@@ -37,7 +39,7 @@ private:
 };
 
 /// The part t >= 0 of a ray inside an axis-aligned box; false when there is none.
-bool ReferenceClipToBox(const double origin[3], const double direction[3],
-  const double bounds[6], double& tEnter, double& tLeave);
+bool ReferenceClipToBox(const double origin[3], const double direction[3], const double bounds[6],
+  double& tEnter, double& tLeave);
 
 #endif

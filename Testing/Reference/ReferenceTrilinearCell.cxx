@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Trilinear map, Jacobian and robust inversion of one cell (see the header).
 #include "ReferenceTrilinearCell.h"
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // ReferenceTrilinearCell: the trilinear map of one hexahedral cell of a structured grid,
 // its Jacobian and a robust inverse, for the reference renderer cvreference.
 //
@@ -54,10 +56,10 @@ private:
   };
 
   Tolerances ComputeTolerances(const double p[3]) const;
-  bool Newton(const double p[3], const double start[3], const Tolerances& tolerances,
+  bool Newton(
+    const double p[3], const double start[3], const Tolerances& tolerances, double r[3]) const;
+  bool Subdivide(const double p[3], const double low[3], double side, const Tolerances& tolerances,
     double r[3]) const;
-  bool Subdivide(const double p[3], const double low[3], double side,
-    const Tolerances& tolerances, double r[3]) const;
 };
 
 #endif

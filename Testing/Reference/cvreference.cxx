@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // cvreference: the brute-force reference renderer the fast renderer (cvrender) is checked
 // against. Renders a scene file (scene-format.md) by sampling every ray at the midpoints
 // of equal segments across the grid's bounding box, locating each sample exhaustively,
@@ -271,8 +273,7 @@ private:
     {
       return;
     }
-    const double corrected =
-      a >= 1.0 ? 1.0 : 1.0 - std::pow(1.0 - a, length / this->UnitDistance);
+    const double corrected = a >= 1.0 ? 1.0 : 1.0 - std::pow(1.0 - a, length / this->UnitDistance);
     double c[3];
     this->Color->GetColor(sample.Value, c);
     if (this->Shade)

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Helpers for the reference renderer's tests: run cvreference, write small structured
 grids as .vts, build scenes and measure the difference between two images."""
 import json

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """cvreference against closed-form answers on slabs (box-shaped and distorted grids):
 alpha = 1 - exp(-sigma L) with sigma = -ln(1 - a) / unit_distance for constant fields,
 parallel (head-on and oblique) and perspective cameras, cell data in two layers, every

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """cvreference's command line: every misuse is one error message and exit status 1, the
 PNG is written on request, and the image does not depend on the thread count or the SMP
 backend."""

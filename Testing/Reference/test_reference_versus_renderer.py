@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """cvrender (--sample-distance 5) against the converged reference (cvreference --step 1)
 on the example scene at 128 x 128, unshaded and shaded: RMSE and largest difference in
 units of 1/255, PSNR, and the fraction of pixels whose alpha differs by more than 1/255.
