@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkCurvilinearVolumeMapper: the VTK volume mapper over the curvilinear ray caster.
 //
 // This file only translates between VTK's rendering (renderer, camera, lights, vtkVolume,
@@ -7,6 +9,7 @@
 #include "vtkCurvilinearVolumeMapper.h"
 
 #include "vtkCurvilinearRayCaster.h"
+#include "vtkCurvilinearSystem.h"
 #include "vtkCurvilinearVolumeMapperSupport.h"
 
 #include "vtkCallbackCommand.h"
@@ -57,6 +60,13 @@ enum FrameHeader
   HeaderImageSampleDistance,
   HeaderSize
 };
+
+/// The length of the diagonal of bounds (xmin, xmax, ymin, ...).
+double Diagonal(const double bounds[6])
+{
+  const double dx = bounds[1] - bounds[0], dy = bounds[3] - bounds[2], dz = bounds[5] - bounds[4];
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -138,10 +148,11 @@ vtkStandardNewMacro(vtkCurvilinearVolumeMapper);
 vtkCurvilinearVolumeMapper::vtkCurvilinearVolumeMapper()
   : Internal(new Internals)
 {
-  vtkCurvilinearRayCaster::UseThreadedBackend();
+  vtkCurvilinearSystem::UseThreadedBackend();
   this->Internal->Caster->AddObserver(vtkCommand::ErrorEvent, this->Internal->ErrorSink);
   this->Internal->Caster->AddObserver(
     vtkCommand::ProgressEvent, this, &vtkCurvilinearVolumeMapper::OnCasterProgress);
+  // Made once; null when no OpenGL implementation is registered (Render() says so).
   this->Internal->Helper =
     vtkSmartPointer<vtkRayCastImageDisplayHelper>::Take(vtkRayCastImageDisplayHelper::New());
   this->Internal->RayEnd->SetName("RayEndDistances");
@@ -237,162 +248,259 @@ void vtkCurvilinearVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 }
 
 //------------------------------------------------------------------------------
+/// One frame's decisions, made once at its start or by the step that owns them, and read
+/// by the later steps.
+struct vtkCurvilinearVolumeMapper::Frame
+{
+  vtkRenderer* Renderer = nullptr;
+  vtkVolume* Volume = nullptr;
+  vtkCamera* Camera = nullptr; // the renderer's active camera
+  /// The controller of a parallel frame (more than one process), null in a serial one. In
+  /// a parallel frame every process goes through every communication step, whatever it
+  /// holds; one that cannot render contributes no fragments.
+  vtkMultiProcessController* Controller = nullptr;
+  bool Displays = true; // this process draws the image: the only one, or process 0
+  bool CastRays = true; // false: this process takes part in a parallel frame without rays
+
+  vtkDataObject* Input = nullptr;
+  std::string ArrayName; // empty: the active scalars
+  bool CellData = false;
+
+  int ViewportSize[2] = { 0, 0 }; // the renderer's tiled viewport, in pixels
+  int ViewportOrigin[2] = { 0, 0 };
+  double Aspect = 1.0;         // its aspect ratio
+  int ImageSize[2] = { 0, 0 }; // rays per row and column
+  float ImageSampleDistance = 1.0f;
+
+  /// What the caster renders (the input, or its world-space copy) and the scale of the
+  /// similarity from its coordinates to eye coordinates.
+  vtkDataObject* Grid = nullptr;
+  double Scale = 1.0;
+  bool Cached = false; // the caster returned its previous image
+
+  /// After an error: a serial frame ends (true); in a parallel one this process goes on
+  /// without rays (false), since the other processes wait for it at each step.
+  bool EndsWithoutRays()
+  {
+    this->CastRays = false;
+    return !this->Controller;
+  }
+};
+
+namespace
+{
+/// Starts a timer and stops it when the frame ends, whichever way it ends.
+class FrameTimer
+{
+public:
+  explicit FrameTimer(vtkTimerLog* timer)
+    : Timer(timer)
+  {
+    this->Timer->StartTimer();
+  }
+  ~FrameTimer()
+  {
+    if (this->Running)
+    {
+      this->Timer->StopTimer();
+    }
+  }
+  FrameTimer(const FrameTimer&) = delete;
+  FrameTimer& operator=(const FrameTimer&) = delete;
+
+  /// Stops the timer; returns the seconds since it started.
+  double Stop()
+  {
+    this->Timer->StopTimer();
+    this->Running = false;
+    return this->Timer->GetElapsedTime();
+  }
+
+private:
+  vtkTimerLog* Timer;
+  bool Running = true;
+};
+} // namespace
+
+//------------------------------------------------------------------------------
 void vtkCurvilinearVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
-  Internals& in = *this->Internal;
-  vtkCurvilinearRayCaster* caster = in.Caster;
   if (!ren || !vol || !ren->GetRenderWindow() || !ren->GetActiveCamera())
   {
     return;
   }
-  // In a parallel frame every process goes through every communication step below,
-  // whatever it holds; one that cannot render contributes no fragments.
-  vtkMultiProcessController* controller =
-    this->Controller && this->Controller->GetNumberOfProcesses() > 1 ? this->Controller : nullptr;
-  const bool displays = !controller || controller->GetLocalProcessId() == 0;
+  Frame frame;
+  frame.Renderer = ren;
+  frame.Volume = vol;
+  frame.Camera = ren->GetActiveCamera();
+  if (this->Controller && this->Controller->GetNumberOfProcesses() > 1)
+  {
+    frame.Controller = this->Controller;
+    frame.Displays = this->Controller->GetLocalProcessId() == 0;
+  }
+  if (!this->SelectInput(frame))
+  {
+    return;
+  }
+  FrameTimer timer(this->Internal->Timer);
+  if (!this->ChooseImageSize(frame) || !this->SetUpGridSpace(frame))
+  {
+    return;
+  }
+  this->SetRayEnds(frame);
+  this->ConfigureCaster(frame, this->ScaledProperty(vol->GetProperty(), frame.Scale));
+  if (!this->CastFrame(frame))
+  {
+    return;
+  }
+  // Parallel: every process's fragments composited on process 0, which alone draws.
+  if (frame.Controller &&
+    !this->CompositeProcesses(
+      frame.Controller, frame.ImageSize[0], frame.ImageSize[1], frame.CastRays, frame.Cached))
+  {
+    return;
+  }
+  if (ren->GetRenderWindow()->GetAbortRender() || !this->Internal->Helper)
+  {
+    return;
+  }
+  this->Display(frame);
+  this->RecordFrame(frame, timer.Stop());
+}
 
+//------------------------------------------------------------------------------
+bool vtkCurvilinearVolumeMapper::SelectInput(Frame& frame)
+{
   // Bring the input up to date (the whole extent: the caster needs the whole grid).
   if (this->GetNumberOfInputConnections(0) > 0)
   {
     this->GetInputAlgorithm()->UpdateWholeExtent();
   }
-  vtkDataObject* input = this->GetInput();
-  if (!input && !controller)
+  frame.Input = this->GetInput();
+  if (!frame.Input && !frame.Controller)
   {
     this->ReportError("no input: set a vtkStructuredGrid or a composite dataset of them with "
                       "SetInputData or SetInputConnection");
-    return;
+    return false;
   }
-  if (!in.Helper && displays)
+  if (!this->Internal->Helper && frame.Displays)
   {
-    in.Helper =
-      vtkSmartPointer<vtkRayCastImageDisplayHelper>::Take(vtkRayCastImageDisplayHelper::New());
-    if (!in.Helper)
+    this->ReportError("no vtkRayCastImageDisplayHelper implementation: the application must "
+                      "initialise VTK::RenderingVolumeOpenGL2 (vtk_module_autoinit)");
+    if (!frame.Controller)
     {
-      this->ReportError("no vtkRayCastImageDisplayHelper implementation: the application must "
-                        "initialise VTK::RenderingVolumeOpenGL2 (vtk_module_autoinit)");
-      if (!controller)
-      {
-        return;
-      }
+      return false;
     }
   }
 
   // The array, selected as VTK's volume mappers do (on the first grid with points),
   // handed to the caster by name. A process holding no grid renders nothing.
-  vtkStructuredGrid* probe = FirstGrid(input);
-  bool castRays = probe != nullptr;
-  std::string arrayName;
-  bool cellData = false;
-  if (!probe && !controller)
+  vtkStructuredGrid* probe = FirstGrid(frame.Input);
+  if (!probe)
   {
-    this->ReportError("the input holds no structured grid with points");
-    return;
-  }
-  if (probe)
-  {
-    const std::string message = SelectArray(probe,
-      { this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName }, arrayName,
-      cellData);
-    if (!message.empty())
+    if (!frame.Controller)
     {
-      this->ReportError(message);
-      if (!controller)
-      {
-        return;
-      }
-      castRays = false;
+      this->ReportError("the input holds no structured grid with points");
+      return false;
     }
+    frame.CastRays = false;
+    return true;
   }
+  const std::string message =
+    SelectArray(probe, { this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName },
+      frame.ArrayName, frame.CellData);
+  if (!message.empty())
+  {
+    this->ReportError(message);
+    return !frame.EndsWithoutRays();
+  }
+  return true;
+}
 
-  in.Timer->StartTimer();
+//------------------------------------------------------------------------------
+float vtkCurvilinearVolumeMapper::ChooseImageSampleDistance(vtkRenderer* ren, vtkVolume* vol)
+{
+  const double allocated = vol->GetAllocatedRenderTime();
+  if (!this->AutoAdjustSampleDistances || allocated >= 1.0)
+  {
+    return this->ImageSampleDistance;
+  }
+  const double budget =
+    this->InteractiveUpdateRate > 0.0 ? 1.0 / this->InteractiveUpdateRate : allocated;
+  const Internals::FrameRecord* record = this->Internal->FindFrame(ren, vol);
+  float distance;
+  if (record && record->Seconds > 0.0)
+  {
+    distance = static_cast<float>(
+      record->ImageSampleDistance * std::sqrt(record->Seconds / std::max(budget, 1e-6)));
+  }
+  else
+  {
+    // No timing yet: start halfway, as vtkFixedPointVolumeRayCastMapper does.
+    distance = 0.5f * this->MaximumImageSampleDistance;
+  }
+  return std::min(
+    this->MaximumImageSampleDistance, std::max(this->MinimumImageSampleDistance, distance));
+}
 
-  // Image size. Image sample distance: full resolution for still renders, from the last
-  // frame's time against the time allowed for interactive ones. Process 0 decides for all.
+//------------------------------------------------------------------------------
+bool vtkCurvilinearVolumeMapper::ChooseImageSize(Frame& frame)
+{
+  int* size = frame.ViewportSize;
+  int* origin = frame.ViewportOrigin;
+  frame.Renderer->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
+  frame.Aspect = frame.Renderer->GetTiledAspectRatio();
+  // Process 0 decides for all.
   double header[HeaderSize] = { 0.0, 0.0, 1.0 };
-  if (displays)
+  if (frame.Displays)
   {
-    float imageSampleDistance = this->ImageSampleDistance;
-    const double allocated = vol->GetAllocatedRenderTime();
-    if (this->AutoAdjustSampleDistances && allocated < 1.0)
+    const float imageSampleDistance = this->ChooseImageSampleDistance(frame.Renderer, frame.Volume);
+    if (size[0] >= 1 && size[1] >= 1)
     {
-      const double budget =
-        this->InteractiveUpdateRate > 0.0 ? 1.0 / this->InteractiveUpdateRate : allocated;
-      const Internals::FrameRecord* record = in.FindFrame(ren, vol);
-      if (record && record->Seconds > 0.0)
-      {
-        imageSampleDistance = static_cast<float>(record->ImageSampleDistance *
-          std::sqrt(record->Seconds / std::max(budget, 1e-6)));
-      }
-      else
-      {
-        // No timing yet: start halfway, as vtkFixedPointVolumeRayCastMapper does.
-        imageSampleDistance = 0.5f * this->MaximumImageSampleDistance;
-      }
-      imageSampleDistance = std::min(this->MaximumImageSampleDistance,
-        std::max(this->MinimumImageSampleDistance, imageSampleDistance));
-    }
-    int width, height, originX, originY;
-    ren->GetTiledSizeAndOrigin(&width, &height, &originX, &originY);
-    if (width >= 1 && height >= 1)
-    {
-      header[HeaderImageWidth] = std::max(1, static_cast<int>(width / imageSampleDistance));
-      header[HeaderImageHeight] = std::max(1, static_cast<int>(height / imageSampleDistance));
+      header[HeaderImageWidth] = std::max(1, static_cast<int>(size[0] / imageSampleDistance));
+      header[HeaderImageHeight] = std::max(1, static_cast<int>(size[1] / imageSampleDistance));
     }
     header[HeaderImageSampleDistance] = imageSampleDistance;
   }
-  if (controller)
+  if (frame.Controller)
   {
-    controller->Broadcast(header, HeaderSize, 0);
+    frame.Controller->Broadcast(header, HeaderSize, 0);
   }
-  const int nx = static_cast<int>(header[HeaderImageWidth]);
-  const int ny = static_cast<int>(header[HeaderImageHeight]);
-  const float imageSampleDistance = static_cast<float>(header[HeaderImageSampleDistance]);
-  int width, height, originX, originY;
-  ren->GetTiledSizeAndOrigin(&width, &height, &originX, &originY);
-  if (nx < 1 || ny < 1 || width < 1 || height < 1)
-  {
-    in.Timer->StopTimer();
-    return;
-  }
+  frame.ImageSize[0] = static_cast<int>(header[HeaderImageWidth]);
+  frame.ImageSize[1] = static_cast<int>(header[HeaderImageHeight]);
+  frame.ImageSampleDistance = static_cast<float>(header[HeaderImageSampleDistance]);
+  return frame.ImageSize[0] >= 1 && frame.ImageSize[1] >= 1 && size[0] >= 1 && size[1] >= 1;
+}
 
-  // Coordinates. The caster renders data G; C maps G's coordinates to eye coordinates and
-  // must be a similarity (scale Scale), so that a VTK-style camera in G's coordinates casts
-  // the same rays. Normally G is the input and C = ModelView * VolumeMatrix; if that is not
-  // a similarity, G is a world-space copy of the input and C = ModelView.
-  vtkCamera* camera = ren->GetActiveCamera();
+//------------------------------------------------------------------------------
+bool vtkCurvilinearVolumeMapper::SetUpGridSpace(Frame& frame)
+{
+  // The caster renders data G; C maps G's coordinates to eye coordinates and must be a
+  // similarity (scale Scale), so that a VTK-style camera in G's coordinates casts the same
+  // rays. Normally G is the input and C = ModelView * VolumeMatrix; if that is not a
+  // similarity, G is a world-space copy of the input and C = ModelView.
+  Internals& in = *this->Internal;
   double modelView[16], volumeMatrix[16], gridToEye[16];
-  vtkMatrix4x4::DeepCopy(modelView, camera->GetModelViewTransformMatrix());
-  vtkMatrix4x4::DeepCopy(volumeMatrix, vol->GetMatrix());
+  vtkMatrix4x4::DeepCopy(modelView, frame.Camera->GetModelViewTransformMatrix());
+  vtkMatrix4x4::DeepCopy(volumeMatrix, frame.Volume->GetMatrix());
   Multiply(modelView, volumeMatrix, gridToEye);
-  double scale = 1.0;
-  vtkDataObject* grid = input;
-  if (!IsSimilarity(gridToEye, scale))
+  frame.Scale = 1.0;
+  frame.Grid = frame.Input;
+  if (!IsSimilarity(gridToEye, frame.Scale))
   {
-    if (!IsSimilarity(modelView, scale))
+    if (!IsSimilarity(modelView, frame.Scale))
     {
       this->ReportError("the camera's model-view matrix has non-uniform scaling or shear, which "
                         "this mapper cannot render");
-      if (!controller)
+      if (frame.EndsWithoutRays())
       {
-        in.Timer->StopTimer();
-        return;
+        return false;
       }
-      castRays = false;
-      scale = 1.0;
+      frame.Scale = 1.0;
     }
-    else if (castRays)
+    else if (frame.CastRays)
     {
-      if (in.WorldGridSource != input || in.WorldGridSourceTime != input->GetMTime() ||
-        std::memcmp(in.WorldGridMatrix, volumeMatrix, sizeof(volumeMatrix)) != 0 ||
-        !in.WorldGrid)
-      {
-        in.WorldGrid = TransformedCopy(input, volumeMatrix);
-        in.WorldGridSource = input;
-        in.WorldGridSourceTime = input->GetMTime();
-        std::memcpy(in.WorldGridMatrix, volumeMatrix, sizeof(volumeMatrix));
-      }
-      grid = in.WorldGrid;
+      frame.Grid = this->WorldSpaceGrid(frame.Input, volumeMatrix);
     }
     std::copy(modelView, modelView + 16, gridToEye);
   }
@@ -404,171 +512,218 @@ void vtkCurvilinearVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   double eyeToGrid[16], worldToGrid[16];
   vtkMatrix4x4::Invert(gridToEye, eyeToGrid);
   Multiply(eyeToGrid, modelView, worldToGrid);
+  this->SetGridCamera(frame, eyeToGrid);
+  // Lights in grid coordinates (headlights follow the camera in the caster).
+  CopyLights(frame.Renderer->GetLights(), worldToGrid, in.Camera, in.Lights, in.LightCopies);
+  return true;
+}
 
+//------------------------------------------------------------------------------
+vtkDataObject* vtkCurvilinearVolumeMapper::WorldSpaceGrid(
+  vtkDataObject* input, const double volumeMatrix[16])
+{
+  Internals& in = *this->Internal;
+  const std::size_t matrixBytes = 16 * sizeof(double);
+  if (in.WorldGridSource != input || in.WorldGridSourceTime != input->GetMTime() ||
+    std::memcmp(in.WorldGridMatrix, volumeMatrix, matrixBytes) != 0 || !in.WorldGrid)
+  {
+    in.WorldGrid = TransformedCopy(input, volumeMatrix);
+    in.WorldGridSource = input;
+    in.WorldGridSourceTime = input->GetMTime();
+    std::memcpy(in.WorldGridMatrix, volumeMatrix, matrixBytes);
+  }
+  return in.WorldGrid;
+}
+
+//------------------------------------------------------------------------------
+void vtkCurvilinearVolumeMapper::SetGridCamera(Frame& frame, const double eyeToGrid[16])
+{
   // The camera in grid coordinates, casting the renderer's rays through the centres of
   // an nx x ny grid of pixels over the viewport.
-  const double aspect = ren->GetTiledAspectRatio();
+  vtkCamera* camera = frame.Camera;
+  const double origin[4] = { 0.0, 0.0, 0.0, 1.0 }, forward[4] = { 0.0, 0.0, -1.0, 0.0 },
+               up[4] = { 0.0, 1.0, 0.0, 0.0 };
+  double position[4], direction[4], viewUp[4];
+  Apply(eyeToGrid, origin, position);
+  Apply(eyeToGrid, forward, direction);
+  Apply(eyeToGrid, up, viewUp);
+  Normalize3(direction);
+  Normalize3(viewUp);
+  const double distance = camera->GetDistance() / frame.Scale;
+  vtkCamera* gridCamera = this->Internal->Camera;
+  gridCamera->SetPosition(position[0], position[1], position[2]);
+  gridCamera->SetFocalPoint(position[0] + distance * direction[0],
+    position[1] + distance * direction[1], position[2] + distance * direction[2]);
+  gridCamera->SetViewUp(viewUp[0], viewUp[1], viewUp[2]);
+  gridCamera->SetParallelProjection(camera->GetParallelProjection());
+  gridCamera->SetUseHorizontalViewAngle(camera->GetUseHorizontalViewAngle());
+  gridCamera->SetViewAngle(camera->GetViewAngle());
+  gridCamera->SetParallelScale(camera->GetParallelScale() / frame.Scale);
+  gridCamera->SetWindowCenter(camera->GetWindowCenter()[0], camera->GetWindowCenter()[1]);
+  vtkCurvilinearRayCaster* caster = this->Internal->Caster;
+  caster->SetViewportAspect(frame.Aspect);
+  caster->SetNearPlaneDistance(camera->GetClippingRange()[0] / frame.Scale);
+}
+
+//------------------------------------------------------------------------------
+vtkVolumeProperty* vtkCurvilinearVolumeMapper::ScaledProperty(
+  vtkVolumeProperty* property, double scale)
+{
+  // Optical distances are in world units, so a scaled volume needs its unit distance in
+  // grid units.
+  if (std::fabs(scale - 1.0) <= 1e-12)
   {
-    const double origin[4] = { 0.0, 0.0, 0.0, 1.0 }, forward[4] = { 0.0, 0.0, -1.0, 0.0 },
-                 up[4] = { 0.0, 1.0, 0.0, 0.0 };
-    double position[4], direction[4], viewUp[4];
-    Apply(eyeToGrid, origin, position);
-    Apply(eyeToGrid, forward, direction);
-    Apply(eyeToGrid, up, viewUp);
-    Normalize3(direction);
-    Normalize3(viewUp);
-    const double distance = camera->GetDistance() / scale;
-    vtkCamera* gridCamera = in.Camera;
-    gridCamera->SetPosition(position[0], position[1], position[2]);
-    gridCamera->SetFocalPoint(position[0] + distance * direction[0],
-      position[1] + distance * direction[1], position[2] + distance * direction[2]);
-    gridCamera->SetViewUp(viewUp[0], viewUp[1], viewUp[2]);
-    gridCamera->SetParallelProjection(camera->GetParallelProjection());
-    gridCamera->SetUseHorizontalViewAngle(camera->GetUseHorizontalViewAngle());
-    gridCamera->SetViewAngle(camera->GetViewAngle());
-    gridCamera->SetParallelScale(camera->GetParallelScale() / scale);
-    gridCamera->SetWindowCenter(camera->GetWindowCenter()[0], camera->GetWindowCenter()[1]);
-    caster->SetViewportAspect(aspect);
-    caster->SetNearPlaneDistance(camera->GetClippingRange()[0] / scale);
+    return property;
   }
-
-  // Lights in grid coordinates (headlights follow the camera in the caster).
-  CopyLights(ren->GetLights(), worldToGrid, in.Camera, in.Lights, in.LightCopies);
-
-  // Volume property; optical distances are in world units, so a scaled volume needs its
-  // unit distance in grid units.
-  vtkVolumeProperty* property = vol->GetProperty();
-  if (std::fabs(scale - 1.0) > 1e-12)
+  Internals& in = *this->Internal;
+  if (in.ScaledSource != property || in.ScaledSourceTime != property->GetMTime() ||
+    in.ScaledFactor != scale)
   {
-    if (in.ScaledSource != property || in.ScaledSourceTime != property->GetMTime() ||
-      in.ScaledFactor != scale)
+    in.ScaledProperty->DeepCopy(property);
+    for (int c = 0; c < VTK_MAX_VRCOMP; ++c)
     {
-      in.ScaledProperty->DeepCopy(property);
-      for (int c = 0; c < VTK_MAX_VRCOMP; ++c)
-      {
-        in.ScaledProperty->SetScalarOpacityUnitDistance(
-          c, property->GetScalarOpacityUnitDistance(c) / scale);
-      }
-      in.ScaledSource = property;
-      in.ScaledSourceTime = property->GetMTime();
-      in.ScaledFactor = scale;
+      in.ScaledProperty->SetScalarOpacityUnitDistance(
+        c, property->GetScalarOpacityUnitDistance(c) / scale);
     }
-    property = in.ScaledProperty;
+    in.ScaledSource = property;
+    in.ScaledSourceTime = property->GetMTime();
+    in.ScaledFactor = scale;
   }
+  return in.ScaledProperty;
+}
 
+//------------------------------------------------------------------------------
+void vtkCurvilinearVolumeMapper::SetRayEnds(Frame& frame)
+{
   // Ray ends from the depth buffer of what was rendered before (the far plane if nothing
   // was). In a parallel frame every ray ends at the nearest opaque surface of any process.
+  Internals& in = *this->Internal;
+  const int width = frame.ViewportSize[0], height = frame.ViewportSize[1];
+  const int x = frame.ViewportOrigin[0], y = frame.ViewportOrigin[1];
+  bool haveDepth = false;
+  if (frame.Renderer->GetNumberOfPropsRendered() > 0)
   {
-    bool haveDepth = false;
-    if (ren->GetNumberOfPropsRendered() > 0)
-    {
-      in.Depth.resize(static_cast<std::size_t>(width) * height);
-      haveDepth = ren->GetRenderWindow()->GetZbufferData(originX, originY,
-                    originX + width - 1, originY + height - 1, in.Depth.data()) == VTK_OK;
-    }
-    std::vector<float>& ends = controller ? in.RayEndLocal : in.RayEndScratch;
-    RayEndsFromDepth(
-      haveDepth ? in.Depth.data() : nullptr, width, height, nx, ny, camera, aspect, scale, ends);
-    if (controller)
-    {
-      in.RayEndScratch.resize(ends.size());
-      controller->AllReduce(ends.data(), in.RayEndScratch.data(),
-        static_cast<vtkIdType>(ends.size()), vtkCommunicator::MIN_OP);
-    }
-    vtkFloatArray* rayEnd = in.RayEnd;
-    if (rayEnd->GetNumberOfValues() != static_cast<vtkIdType>(in.RayEndScratch.size()) ||
-      std::memcmp(rayEnd->GetPointer(0), in.RayEndScratch.data(),
-        in.RayEndScratch.size() * sizeof(float)) != 0)
-    {
-      rayEnd->SetNumberOfComponents(1);
-      rayEnd->SetNumberOfValues(static_cast<vtkIdType>(in.RayEndScratch.size()));
-      std::copy(in.RayEndScratch.begin(), in.RayEndScratch.end(), rayEnd->GetPointer(0));
-      rayEnd->Modified();
-    }
+    in.Depth.resize(static_cast<std::size_t>(width) * height);
+    haveDepth = frame.Renderer->GetRenderWindow()->GetZbufferData(
+                  x, y, x + width - 1, y + height - 1, in.Depth.data()) == VTK_OK;
   }
+  std::vector<float>& ends = frame.Controller ? in.RayEndLocal : in.RayEndScratch;
+  RayEndsFromDepth(haveDepth ? in.Depth.data() : nullptr, width, height, frame.ImageSize[0],
+    frame.ImageSize[1], frame.Camera, frame.Aspect, frame.Scale, ends);
+  if (frame.Controller)
+  {
+    in.RayEndScratch.resize(ends.size());
+    frame.Controller->AllReduce(ends.data(), in.RayEndScratch.data(),
+      static_cast<vtkIdType>(ends.size()), vtkCommunicator::MIN_OP);
+  }
+  // Modified only when the ends change, so that an unchanged frame stays cached.
+  vtkFloatArray* rayEnd = in.RayEnd;
+  if (rayEnd->GetNumberOfValues() != static_cast<vtkIdType>(in.RayEndScratch.size()) ||
+    std::memcmp(
+      rayEnd->GetPointer(0), in.RayEndScratch.data(), in.RayEndScratch.size() * sizeof(float)) != 0)
+  {
+    rayEnd->SetNumberOfComponents(1);
+    rayEnd->SetNumberOfValues(static_cast<vtkIdType>(in.RayEndScratch.size()));
+    std::copy(in.RayEndScratch.begin(), in.RayEndScratch.end(), rayEnd->GetPointer(0));
+    rayEnd->Modified();
+  }
+}
 
-  // Everything else, as set on the mapper.
-  caster->SetInputData(grid);
-  caster->SetArrayName(arrayName.c_str());
-  caster->SetArrayAssociation(
-    cellData ? vtkDataObject::FIELD_ASSOCIATION_CELLS : vtkDataObject::FIELD_ASSOCIATION_POINTS);
+//------------------------------------------------------------------------------
+void vtkCurvilinearVolumeMapper::ConfigureCaster(const Frame& frame, vtkVolumeProperty* property)
+{
+  Internals& in = *this->Internal;
+  vtkCurvilinearRayCaster* caster = in.Caster;
+  caster->SetInputData(frame.Grid);
+  caster->SetArrayName(frame.ArrayName.c_str());
+  caster->SetArrayAssociation(frame.CellData ? vtkDataObject::FIELD_ASSOCIATION_CELLS
+                                             : vtkDataObject::FIELD_ASSOCIATION_POINTS);
   caster->SetArrayComponent(this->ArrayComponent);
   caster->SetVolumeProperty(property);
   caster->SetCamera(in.Camera);
   caster->SetLights(in.Lights);
-  caster->SetImageSize(nx, ny);
+  caster->SetImageSize(frame.ImageSize[0], frame.ImageSize[1]);
   caster->SetRayEndDistances(in.RayEnd);
-  caster->SetSampleDistance(this->SampleDistance / scale);
+  caster->SetSampleDistance(this->SampleDistance / frame.Scale);
   caster->SetLocatorStrategy(this->LocatorStrategy);
   caster->SetEarlyTerminationThreshold(this->EarlyTerminationThreshold);
+  caster->SetTolerance(this->Tolerance);
+  // The whole dataset's diagonal, when the application says what the whole is (a parallel
+  // run): every process then shares the tolerance out alike.
+  caster->SetReferenceLength(
+    vtkMath::AreBoundsInitialized(this->WholeBounds) ? Diagonal(this->WholeBounds) : 0.0);
   caster->SetBlendMode(this->BlendMode);
   caster->SetEmptySpaceSkipping(this->EmptySpaceSkipping);
-  caster->SetFragmentOutput(controller != nullptr);
+  caster->SetFragmentOutput(frame.Controller != nullptr);
+}
 
-  in.Window = ren->GetRenderWindow();
+//------------------------------------------------------------------------------
+bool vtkCurvilinearVolumeMapper::CastFrame(Frame& frame)
+{
+  Internals& in = *this->Internal;
+  vtkCurvilinearRayCaster* caster = in.Caster;
+  in.Window = frame.Renderer->GetRenderWindow();
   in.AbortRequested = false;
   this->SetAbortExecute(0);
   this->UpdateProgress(0.0);
-  const bool rendered = castRays && caster->Render();
+  const bool rendered = frame.CastRays && caster->Render();
   in.Window = nullptr;
-  if (castRays && !rendered)
+  if (frame.CastRays && !rendered)
   {
+    // A render stopped on request is not an error.
     if (!in.AbortRequested)
     {
       this->ReportError(caster->GetErrorMessage());
     }
-    if (!controller)
+    if (frame.EndsWithoutRays())
     {
-      in.Timer->StopTimer();
-      return;
+      return false;
     }
-    castRays = false;
   }
-  bool cached = castRays && caster->GetStatistics().Cached;
-  if (castRays && !controller)
+  frame.Cached = frame.CastRays && caster->GetStatistics().Cached;
+  if (frame.CastRays && !frame.Controller)
   {
     this->LastReportedError.clear();
   }
+  return true;
+}
 
-  // Parallel: every process's fragments composited on process 0, which alone draws.
-  if (controller && !this->CompositeProcesses(controller, nx, ny, castRays, cached))
-  {
-    in.Timer->StopTimer();
-    return;
-  }
-  if (ren->GetRenderWindow()->GetAbortRender() || !in.Helper)
-  {
-    in.Timer->StopTimer();
-    return;
-  }
-
+//------------------------------------------------------------------------------
+void vtkCurvilinearVolumeMapper::Display(const Frame& frame)
+{
   // Hand the image over (FillTexture says how rays become texels).
-  FillTexture(caster->GetImage()->GetPointer(0), nx, ny, in.Texture, in.TextureSize);
+  Internals& in = *this->Internal;
+  const int nx = frame.ImageSize[0], ny = frame.ImageSize[1];
+  FillTexture(in.Caster->GetImage()->GetPointer(0), nx, ny, in.Texture, in.TextureSize);
   const int texture[2] = { 2 * nx + 1, 2 * ny + 1 };
   int viewportSize[2] = { texture[0], texture[1] }, inUseSize[2] = { texture[0], texture[1] },
       imageOrigin[2] = { 0, 0 };
   in.Helper->SetPreMultipliedColors(1);
   in.Helper->SetPixelScale(1.0f);
-  in.Helper->RenderTexture(
-    vol, ren, in.TextureSize, viewportSize, inUseSize, imageOrigin, QuadDepth, in.Texture.data());
+  in.Helper->RenderTexture(frame.Volume, frame.Renderer, in.TextureSize, viewportSize, inUseSize,
+    imageOrigin, QuadDepth, in.Texture.data());
+}
 
-  in.Timer->StopTimer();
-  this->TimeToDraw = in.Timer->GetElapsedTime();
-  this->LastImageSampleDistance = imageSampleDistance;
-  this->LastImageSize[0] = nx;
-  this->LastImageSize[1] = ny;
+//------------------------------------------------------------------------------
+void vtkCurvilinearVolumeMapper::RecordFrame(const Frame& frame, double seconds)
+{
+  this->TimeToDraw = seconds;
+  this->LastImageSampleDistance = frame.ImageSampleDistance;
+  this->LastImageSize[0] = frame.ImageSize[0];
+  this->LastImageSize[1] = frame.ImageSize[1];
   // A frame the caster returned from its cache says nothing about the cost of a frame.
-  if (!cached)
+  if (frame.Cached)
   {
-    Internals::FrameRecord* record = in.FindFrame(ren, vol);
-    if (!record)
-    {
-      in.Frames.push_back({ ren, vol, 0.0, 1.0f });
-      record = &in.Frames.back();
-    }
-    record->Seconds = this->TimeToDraw;
-    record->ImageSampleDistance = imageSampleDistance;
+    return;
   }
+  Internals::FrameRecord* record = this->Internal->FindFrame(frame.Renderer, frame.Volume);
+  if (!record)
+  {
+    this->Internal->Frames.push_back({ frame.Renderer, frame.Volume, 0.0, 1.0f });
+    record = &this->Internal->Frames.back();
+  }
+  record->Seconds = seconds;
+  record->ImageSampleDistance = frame.ImageSampleDistance;
 }
 
 //------------------------------------------------------------------------------
@@ -669,6 +824,7 @@ void vtkCurvilinearVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
      << (this->SampleDistance > 0.0 ? "" : " (automatic)") << "\n";
   os << indent << "LocatorStrategy: " << this->LocatorStrategy << "\n";
   os << indent << "EarlyTerminationThreshold: " << this->EarlyTerminationThreshold << "\n";
+  os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "BlendMode: " << this->BlendMode << "\n";
   os << indent << "EmptySpaceSkipping: " << (this->EmptySpaceSkipping ? "On" : "Off") << "\n";
   os << indent << "LastImageSampleDistance: " << this->LastImageSampleDistance << "\n";

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkCurvilinearVolumeMapper
  * @brief   Volume mapper for vtkStructuredGrid: direct CPU ray casting, no resampling.
@@ -52,7 +54,7 @@
  * neighbours). At reduced resolution each pixel shows the bilinear interpolation of the
  * nearest rays, each at its true position, so the image lines up with the geometry.
  *
- * Threads: the constructor calls vtkCurvilinearRayCaster::UseThreadedBackend(), so that
+ * Threads: the constructor calls vtkCurvilinearSystem::UseThreadedBackend(), so that
  * renders use all cores even where the vtkSMPTools default is the Sequential backend.
  *
  * @sa vtkCurvilinearRayCaster vtkUnstructuredGridVolumeRayCastMapper
@@ -71,6 +73,7 @@
 class vtkCurvilinearRayCaster;
 class vtkDataObject;
 class vtkMultiProcessController;
+class vtkVolumeProperty;
 
 class VTKCURVILINEARVOLUMERENDERING_EXPORT vtkCurvilinearVolumeMapper
   : public vtkAbstractVolumeMapper
@@ -196,8 +199,19 @@ public:
 
   ///@{
   /**
-   * Distance between samples along a ray, in world units. 0 (the default) lets the
-   * caster choose it from the grid: half the median cell size.
+   * The error the image may have, in 1/255 of premultiplied RGBA per pixel (default 0.25):
+   * the cell walk integrates each piece of ray in a cell to its share of it
+   * (vtkCurvilinearRayCaster::SetTolerance).
+   */
+  vtkSetClampMacro(Tolerance, double, 1e-6, 255.0);
+  vtkGetMacro(Tolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * With the cell walk, the longest step between samples inside a cell, in world units;
+   * with the report's locators, the distance between samples. 0 (the default): no bound
+   * beyond the tolerance for the cell walk, half the median cell size for the others.
    */
   vtkSetClampMacro(SampleDistance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(SampleDistance, double);
@@ -210,8 +224,11 @@ public:
   ///@}
 
   ///@{
-  /// Opacity at which a ray stops (default 0.995: at most 0.5% of the light is left).
-  vtkSetClampMacro(EarlyTerminationThreshold, double, 0.0, 1.0);
+  /**
+   * Opacity at which a ray stops; -1 (the default) derives it from the tolerance, so what
+   * a ray leaves out stays within it (vtkCurvilinearRayCaster::SetEarlyTerminationThreshold).
+   */
+  vtkSetClampMacro(EarlyTerminationThreshold, double, -1.0, 1.0);
   vtkGetMacro(EarlyTerminationThreshold, double);
   ///@}
 
@@ -302,7 +319,8 @@ protected:
   double WholeBounds[6];
   double SampleDistance = 0.0;
   int LocatorStrategy = CELL_WALK;
-  double EarlyTerminationThreshold = 0.995;
+  double EarlyTerminationThreshold = -1.0;
+  double Tolerance = 0.25;
   int BlendMode = COMPOSITE_BLEND;
   bool EmptySpaceSkipping = true;
 
@@ -313,6 +331,35 @@ protected:
 private:
   vtkCurvilinearVolumeMapper(const vtkCurvilinearVolumeMapper&) = delete;
   void operator=(const vtkCurvilinearVolumeMapper&) = delete;
+
+  ///@{
+  /**
+   * The steps of Render(), in order, on one frame's decisions (Frame, in the .cxx). A step
+   * that returns false has ended the frame (after reporting why, if it is an error).
+   */
+  struct Frame;
+  /// The input brought up to date, the display helper, the array to render.
+  bool SelectInput(Frame& frame);
+  /// The viewport (read once) and the image of rays: process 0 decides for all.
+  bool ChooseImageSize(Frame& frame);
+  /// Full resolution for still renders; for interactive ones, from the last frame's time.
+  float ChooseImageSampleDistance(vtkRenderer* ren, vtkVolume* vol);
+  /// The grid the caster renders, and the camera and lights in its coordinates.
+  bool SetUpGridSpace(Frame& frame);
+  vtkDataObject* WorldSpaceGrid(vtkDataObject* input, const double volumeMatrix[16]);
+  void SetGridCamera(Frame& frame, const double eyeToGrid[16]);
+  /// The volume property with its unit distance in grid units (itself when unscaled).
+  vtkVolumeProperty* ScaledProperty(vtkVolumeProperty* property, double scale);
+  /// Where each ray ends: the depth buffer (in a parallel frame, the nearest of all).
+  void SetRayEnds(Frame& frame);
+  void ConfigureCaster(const Frame& frame, vtkVolumeProperty* property);
+  /// Casts the rays (or, on a process with none, takes part without them).
+  bool CastFrame(Frame& frame);
+  /// Draws the caster's image into the viewport through the display helper.
+  void Display(const Frame& frame);
+  /// The frame's time and image, for the next interactive frame and the Get methods.
+  void RecordFrame(const Frame& frame, double seconds);
+  ///@}
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

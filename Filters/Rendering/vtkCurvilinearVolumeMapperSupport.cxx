@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The mapper's per-frame translations between VTK's rendering and the caster (see the
 // header). Plain functions: everything they need comes in through their arguments.
 #include "vtkCurvilinearVolumeMapperSupport.h"
@@ -257,8 +259,8 @@ void CopyLights(vtkLightCollection* lights, const double worldToGrid[16], vtkCam
 }
 
 //------------------------------------------------------------------------------
-void RayEndsFromDepth(const float* depth, int width, int height, int nx, int ny,
-  vtkCamera* camera, double aspect, double scale, std::vector<float>& ends)
+void RayEndsFromDepth(const float* depth, int width, int height, int nx, int ny, vtkCamera* camera,
+  double aspect, double scale, std::vector<float>& ends)
 {
   // Ray (i, j) passes through normalised (X, Y); unprojecting (X, Y, depth) gives the
   // surface point in eye coordinates.
@@ -287,8 +289,8 @@ void RayEndsFromDepth(const float* depth, int width, int height, int nx, int ny,
 }
 
 //------------------------------------------------------------------------------
-void FillTexture(const float* rgba, int nx, int ny, std::vector<unsigned short>& texture,
-  int memorySize[2])
+void FillTexture(
+  const float* rgba, int nx, int ny, std::vector<unsigned short>& texture, int memorySize[2])
 {
   const int used[2] = { 2 * nx + 1, 2 * ny + 1 };
   int size[2] = { 32, 32 };

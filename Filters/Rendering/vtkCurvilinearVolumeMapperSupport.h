@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkCurvilinearVolumeMapperSupport.h
  * @brief  The steps of vtkCurvilinearVolumeMapper::Render that need no mapper state.
@@ -73,8 +75,8 @@ void CopyLights(vtkLightCollection* lights, const double worldToGrid[16], vtkCam
  * through the camera, as the distance from the eye (perspective) or from the image plane
  * (parallel).
  */
-void RayEndsFromDepth(const float* depth, int width, int height, int nx, int ny,
-  vtkCamera* camera, double aspect, double scale, std::vector<float>& ends);
+void RayEndsFromDepth(const float* depth, int width, int height, int nx, int ny, vtkCamera* camera,
+  double aspect, double scale, std::vector<float>& ends);
 
 /**
  * Fills the display helper's texture (16-bit premultiplied RGBA, power-of-two rows, size
@@ -87,8 +89,8 @@ void RayEndsFromDepth(const float* depth, int width, int height, int nx, int ny,
  * unchanged (a texture of n texels could not be placed that way); at reduced resolution
  * the screen shows the bilinear interpolation of the rays.
  */
-void FillTexture(const float* rgba, int nx, int ny, std::vector<unsigned short>& texture,
-  int memorySize[2]);
+void FillTexture(
+  const float* rgba, int nx, int ny, std::vector<unsigned short>& texture, int memorySize[2]);
 } // namespace vtkCurvilinearVolumeMapperSupport
 
 #endif

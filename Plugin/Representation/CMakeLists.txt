@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 # CurvilinearVolume::Representation: the ParaView adapter over vtkCurvilinearVolumeMapper.
 # No rendering code here: casting rays is Filters/RayCast's job, drawing the mapper's.
 set(classes

@@ -1,3 +1,5 @@
+<!-- SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors -->
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <!--
   Server-manager configuration of the "Curvilinear Volume" representation: the
   representation proxy (vtkCurvilinearVolumeRepresentation, with the client-side proxy
@@ -117,12 +119,22 @@
         Minimum Intensity: the extreme value along each ray, through the transfer
         functions.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty command="SetTolerance" default_values="0.25"
+        name="Tolerance" number_of_elements="1">
+        <DoubleRangeDomain max="255" min="0.001" name="range" />
+        <Documentation>The error each pixel may have, in 1/255 of its premultiplied RGBA
+        values. The Cell Walk integrates each piece of a ray inside a cell to its share of
+        it, taking more samples where the field or the transfer function changes fast and
+        fewer where they do not; rays stop once what they would leave out is within it.
+        Smaller is slower and more accurate.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty command="SetSampleDistance" default_values="0"
         name="SampleDistance" number_of_elements="1">
         <DoubleRangeDomain min="0" name="range" />
-        <Documentation>Distance between samples along a ray, in world units. 0 chooses it
-        from each grid: half its median cell size. Smaller is slower and more accurate
-        (the error falls with the square of the distance).</Documentation>
+        <Documentation>With the Cell Walk, the longest step between samples inside a cell,
+        in world units (0: no bound beyond what the tolerance asks for). With the report's
+        locators, the distance between samples (0: half each grid's median cell size;
+        their error falls with the square of the distance).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty command="SetLocatorStrategy" default_values="0"
         name="LocatorStrategy" number_of_elements="1">
@@ -132,17 +144,18 @@
           <Entry text="Nearest Point, Fixed Step" value="2" />
           <Entry text="Exhaustive" value="3" />
         </EnumerationDomain>
-        <Documentation>How the cell holding each sample is found. Cell Walk (Newton in
-        the previous sample's cell, stepping to neighbours) is the fastest; the nearest
-        grid point searches are the report's strategies; Exhaustive searches the whole
-        grid and is for measurements only. Samples the strategy misses are searched for
-        in every candidate cell, so all strategies give the same image.</Documentation>
+        <Documentation>How the rays are sampled. Cell Walk (the default) follows each ray
+        from cell to cell through the faces it crosses and integrates every piece inside a
+        cell to the tolerance. The nearest grid point searches are the report's strategies:
+        fixed steps, each sample's cell found from the grid point nearest to it; Exhaustive
+        searches the whole grid for every sample and is for measurements only.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty command="SetEarlyTerminationThreshold" default_values="0.995"
+      <DoubleVectorProperty command="SetEarlyTerminationThreshold" default_values="-1"
         name="EarlyTerminationThreshold" number_of_elements="1">
-        <DoubleRangeDomain max="1" min="0" name="range" />
-        <Documentation>Opacity at which a ray stops: at 0.995 at most 0.5% of the light
-        behind is lost. 1 never stops early.</Documentation>
+        <DoubleRangeDomain max="1" min="-1" name="range" />
+        <Documentation>Opacity at which a ray stops. -1 (the default) derives it from the
+        tolerance, so what a ray leaves out stays within it; at 0.995 at most 0.5% of the
+        light behind is lost; 1 never stops early.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty command="SetInteractiveUpdateRate" default_values="30"
         name="InteractiveUpdateRate" number_of_elements="1">
@@ -201,7 +214,8 @@
         <ExposedProperties>
           <Property name="Shade" />
           <Property name="BlendMode" />
-          <Property name="SampleDistance" />
+          <Property name="Tolerance" />
+          <Property name="SampleDistance" panel_visibility="advanced" />
           <Property name="EarlyTerminationThreshold" panel_visibility="advanced" />
           <Property name="LocatorStrategy" panel_visibility="advanced" />
           <Property name="InteractiveUpdateRate" panel_visibility="advanced" />
@@ -213,6 +227,7 @@
         <Property name="ScalarOpacityUnitDistance" />
         <Property name="Shade" />
         <Property name="BlendMode" />
+        <Property name="Tolerance" />
         <Property name="SampleDistance" />
         <Property name="EarlyTerminationThreshold" />
         <Property name="LocatorStrategy" />

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkCurvilinearVolumeRepresentation: ParaView's view passes on one side, the mapper on the
 // other. Nothing here casts rays or composites images: that is the mapper's (and the
 // caster's) job. What this file decides is where data lives, which bounds each rank
@@ -244,9 +246,8 @@ void vtkCurvilinearVolumeRepresentation::UpdateMapperParameters()
   int component = 0;
   if (vtkColorTransferFunction* colors = this->Property->GetRGBTransferFunction(0))
   {
-    component = colors->GetVectorMode() == vtkScalarsToColors::MAGNITUDE
-      ? -1
-      : colors->GetVectorComponent();
+    component =
+      colors->GetVectorMode() == vtkScalarsToColors::MAGNITUDE ? -1 : colors->GetVectorComponent();
   }
   this->VolumeMapper->SetArrayComponent(component);
 
@@ -338,6 +339,12 @@ void vtkCurvilinearVolumeRepresentation::SetLocatorStrategy(int strategy)
 void vtkCurvilinearVolumeRepresentation::SetEarlyTerminationThreshold(double threshold)
 {
   this->VolumeMapper->SetEarlyTerminationThreshold(threshold);
+}
+
+//------------------------------------------------------------------------------
+void vtkCurvilinearVolumeRepresentation::SetTolerance(double tolerance)
+{
+  this->VolumeMapper->SetTolerance(tolerance);
 }
 
 //------------------------------------------------------------------------------

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkCurvilinearVolumeRepresentation
  * @brief   ParaView representation "Curvilinear Volume": structured grids ray cast directly.
@@ -79,6 +81,7 @@ public:
   void SetSampleDistance(double distance);
   void SetLocatorStrategy(int strategy);
   void SetEarlyTerminationThreshold(double threshold);
+  void SetTolerance(double tolerance);
   ///@}
 
   ///@{

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSMCurvilinearVolumeRepresentationProxy: the colour array chosen on switching to
 // "Curvilinear Volume", with the rule ParaView's "Volume" uses. Client-side proxy logic only.
 #include "vtkSMCurvilinearVolumeRepresentationProxy.h"

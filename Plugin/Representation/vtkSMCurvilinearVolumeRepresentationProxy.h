@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSMCurvilinearVolumeRepresentationProxy
  * @brief   Client-side proxy of the "Curvilinear Volume" subproxy: picks a colour array.

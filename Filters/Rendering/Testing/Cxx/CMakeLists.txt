@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Image and numeric tests of vtkCurvilinearVolumeMapper. They need an OpenGL context
 # (run under xvfb-run); baselines are plain PNG files in ../Data/Baseline.
 set(scene_dir "${CMAKE_SOURCE_DIR}/Data")

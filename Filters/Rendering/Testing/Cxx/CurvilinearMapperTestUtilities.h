@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared pieces of the vtkCurvilinearVolumeMapper tests: the example scene (grid from
 // vtkTerrainPlumeSource, camera and transfer functions from a scene file), a 400 x 400
 // window with the mapper in it, window read-back, the caster's own image for the same
@@ -13,6 +15,8 @@
 #include "vtkImageData.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
+#include "vtkPNGReader.h"
+#include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
@@ -22,8 +26,6 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
-#include "vtkPNGReader.h"
-#include "vtkPointData.h"
 #include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
@@ -255,8 +257,7 @@ inline bool StrictBaselineCheck(int argc, char* argv[], vtkRenderWindow* window)
   const std::string stem = baseline.substr(0, baseline.size() - 4);
   for (int alternate = 0; alternate < 10; ++alternate)
   {
-    const std::string path =
-      alternate ? stem + "_" + std::to_string(alternate) + ".png" : baseline;
+    const std::string path = alternate ? stem + "_" + std::to_string(alternate) + ".png" : baseline;
     if (!vtksys::SystemTools::FileExists(path))
     {
       break;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Cross-check against VTK's own CPU ray caster. A rectilinear grid (anisotropic spacing,
 // smooth two-blob field) is rendered twice with the same transfer functions, camera,
 // sample distance and no shading: stored as a vtkStructuredGrid through
@@ -24,12 +26,10 @@ constexpr double Step = 0.25; // world units, both mappers
 
 double Field(double x, double y, double z)
 {
-  auto blob = [](double dx, double dy, double dz, double s) {
-    return std::exp(-(dx * dx + dy * dy + dz * dz) / (2.0 * s * s));
-  };
+  auto blob = [](double dx, double dy, double dz, double s)
+  { return std::exp(-(dx * dx + dy * dy + dz * dz) / (2.0 * s * s)); };
   return 0.9 * blob(x - 18.0, y - 22.0, z - 20.0, 7.0) +
-    0.6 * blob(x - 32.0, y - 28.0, z - 26.0, 5.0) +
-    0.3 * blob(x - 26.0, y - 14.0, z - 16.0, 9.0);
+    0.6 * blob(x - 32.0, y - 28.0, z - 26.0, 5.0) + 0.3 * blob(x - 26.0, y - 14.0, z - 16.0, 9.0);
 }
 } // namespace
 
@@ -77,7 +77,8 @@ int TestCurvilinearVersusFixedPoint(int, char*[])
   property->ShadeOff();
 
   const double background[3] = { 0.1, 0.1, 0.15 };
-  auto setupWindow = [&](vtkRenderWindow* window, vtkRenderer* renderer, vtkVolume* volume) {
+  auto setupWindow = [&](vtkRenderWindow* window, vtkRenderer* renderer, vtkVolume* volume)
+  {
     window->SetSize(WindowSize, WindowSize);
     window->SetMultiSamples(0);
     window->AddRenderer(renderer);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Intermixing with opaque geometry. An opaque vertical wall at x = 3300 m cuts through the
 // plume of the example scene: the western half of the plume is in front of it, the
 // eastern half hidden behind it, and part of the wall (south of the plume) stands in
@@ -28,7 +30,7 @@ constexpr double WallY[2] = { 300.0, 4300.0 };
 constexpr double WallZ[2] = { -100.0, 1600.0 };
 
 /// Distance along the ray of pixel (i, j) (row 0 at the bottom) to the wall, or a
-/// negative value if the ray misses it. Rays as in scene-format.md.
+/// negative value if the ray misses it. Rays as in Docs/scene-format.md.
 double WallDistance(vtkCamera* camera, int i, int j, int width, int height)
 {
   double d[3], u[3], r[3];

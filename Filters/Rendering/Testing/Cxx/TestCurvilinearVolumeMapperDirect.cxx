@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The mapper hands the caster's image to the window unchanged: for a volume-only render,
 // the window's RGB must equal the caster's own image for the same camera and size,
 // composited over the background, within 2/255 per channel (the framebuffer holds 8 bits
@@ -6,12 +8,10 @@
 // window (viewport origin, size and aspect ratio different from the window's).
 #include "CurvilinearMapperTestUtilities.h"
 
-
 namespace
 {
-bool CompareWithCaster(mapper_test::View& view, vtkCurvilinearScene* scene,
-  vtkStructuredGrid* grid, int windowWidth, int windowHeight, const double viewport[4],
-  const char* label)
+bool CompareWithCaster(mapper_test::View& view, vtkCurvilinearScene* scene, vtkStructuredGrid* grid,
+  int windowWidth, int windowHeight, const double viewport[4], const char* label)
 {
   using namespace mapper_test;
   view.Setup(scene, grid);
@@ -84,7 +84,6 @@ int TestCurvilinearVolumeMapperDirect(int argc, char* argv[])
   const double full[4] = { 0.0, 0.0, 1.0, 1.0 }, part[4] = { 0.1, 0.2, 0.9, 0.7 };
   const bool whole =
     CompareWithCaster(first, scene, grid, WindowSize, WindowSize, full, "whole window");
-  const bool viewport =
-    CompareWithCaster(second, scene, grid, 400, 300, part, "part of a window");
+  const bool viewport = CompareWithCaster(second, scene, grid, 400, 300, part, "part of a window");
   return whole && viewport ? EXIT_SUCCESS : EXIT_FAILURE;
 }

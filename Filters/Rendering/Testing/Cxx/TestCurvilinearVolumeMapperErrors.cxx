@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Errors and array selection. Whatever is wrong (no input, unknown array, a component
 // the array does not have, a grid too thin to hold a volume) the mapper reports it with
 // vtkErrorMacro once per distinct message, draws nothing and does not crash; a good frame
@@ -55,9 +57,10 @@ int TestCurvilinearVolumeMapperErrors(int argc, char* argv[])
   mapper->AddObserver(vtkCommand::ErrorEvent, observer);
 
   bool ok = true;
-  auto expect = [&](int count, const char* containing, const char* what) {
-    const bool good = log.Count == count &&
-      (!containing || log.Last.find(containing) != std::string::npos);
+  auto expect = [&](int count, const char* containing, const char* what)
+  {
+    const bool good =
+      log.Count == count && (!containing || log.Last.find(containing) != std::string::npos);
     std::printf("%-58s errors %d (expected %d)%s%s\n", what, log.Count, count,
       log.Last.empty() ? "" : ", last: ", log.Last.empty() ? "" : log.Last.c_str());
     if (!good)
@@ -66,14 +69,16 @@ int TestCurvilinearVolumeMapperErrors(int argc, char* argv[])
       ok = false;
     }
   };
-  auto render = [&](int times) {
+  auto render = [&](int times)
+  {
     for (int t = 0; t < times; ++t)
     {
       view.Window->Render();
     }
   };
   auto image = [&]() { return ReadWindow(view.Window); };
-  auto showsPlume = [&](const std::vector<float>& rgb) {
+  auto showsPlume = [&](const std::vector<float>& rgb)
+  {
     const double* background = scene->GetBackground();
     long long covered = 0;
     for (std::size_t p = 0; p < rgb.size() / 3; ++p)

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Reduced resolution while interacting. With the render window asking for 30 frames per
 // second (as an interactor does while the camera is dragged), the mapper must cast fewer
 // rays (image sample distance > 1) and take less time than a full-resolution frame; a
@@ -18,7 +20,8 @@ int TestCurvilinearVolumeMapperInteractive(int argc, char* argv[])
   vtkCurvilinearVolumeMapper* mapper = view.Mapper;
   vtkCamera* camera = view.Renderer->GetActiveCamera();
   Checks check;
-  auto frame = [&](const char* label) {
+  auto frame = [&](const char* label)
+  {
     camera->Azimuth(1.0); // a new view each frame, as while interacting
     view.Renderer->ResetCameraClippingRange();
     view.Window->Render();
@@ -63,8 +66,7 @@ int TestCurvilinearVolumeMapperInteractive(int argc, char* argv[])
   // Back to still: full resolution again.
   view.Window->SetDesiredUpdateRate(0.0001);
   frame("still again");
-  check(mapper->GetLastImageSampleDistance() == 1.0f &&
-      mapper->GetLastImageSize()[0] == WindowSize,
+  check(mapper->GetLastImageSampleDistance() == 1.0f && mapper->GetLastImageSize()[0] == WindowSize,
     "still render after interaction is back to full resolution");
 
   // Without automatic adjustment the image sample distance is what was set.
@@ -72,8 +74,8 @@ int TestCurvilinearVolumeMapperInteractive(int argc, char* argv[])
   mapper->SetImageSampleDistance(2.0f);
   view.Window->SetDesiredUpdateRate(30.0);
   frame("fixed 2");
-  check(mapper->GetLastImageSampleDistance() == 2.0f &&
-      mapper->GetLastImageSize()[0] == WindowSize / 2,
+  check(
+    mapper->GetLastImageSampleDistance() == 2.0f && mapper->GetLastImageSize()[0] == WindowSize / 2,
     "AutoAdjustSampleDistances off obeys ImageSampleDistance");
   return check.Ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Progress and abort through the mapper, as ParaView uses them: a still frame must report
 // its progress as ProgressEvents of the mapper (at least ten, rising from 0 to 1), and a
 // render window that answers its abort check with "abort" must stop the frame early,
@@ -23,9 +25,8 @@ int TestCurvilinearVolumeMapperProgress(int argc, char* argv[])
   std::vector<double> fractions;
   vtkNew<vtkCallbackCommand> progress;
   progress->SetClientData(&fractions);
-  progress->SetCallback([](vtkObject*, unsigned long, void* client, void* data) {
-    static_cast<std::vector<double>*>(client)->push_back(*static_cast<double*>(data));
-  });
+  progress->SetCallback([](vtkObject*, unsigned long, void* client, void* data)
+    { static_cast<std::vector<double>*>(client)->push_back(*static_cast<double*>(data)); });
   mapper->AddObserver(vtkCommand::ProgressEvent, progress);
   view.Window->Render();
   std::printf("still frame: %zu progress events, last %.3f\n", fractions.size(),
@@ -45,10 +46,12 @@ int TestCurvilinearVolumeMapperProgress(int argc, char* argv[])
   int checks = 0;
   vtkNew<vtkCallbackCommand> abortCheck;
   abortCheck->SetClientData(&checks);
-  abortCheck->SetCallback([](vtkObject* caller, unsigned long, void* client, void*) {
-    ++*static_cast<int*>(client);
-    static_cast<vtkRenderWindow*>(caller)->SetAbortRender(1);
-  });
+  abortCheck->SetCallback(
+    [](vtkObject* caller, unsigned long, void* client, void*)
+    {
+      ++*static_cast<int*>(client);
+      static_cast<vtkRenderWindow*>(caller)->SetAbortRender(1);
+    });
   const unsigned long abortTag = view.Window->AddObserver(vtkCommand::AbortCheckEvent, abortCheck);
   fractions.clear();
   view.Renderer->GetActiveCamera()->Azimuth(10.0);
@@ -60,8 +63,8 @@ int TestCurvilinearVolumeMapperProgress(int argc, char* argv[])
     [](vtkObject*, unsigned long, void* client, void*) { ++*static_cast<int*>(client); });
   mapper->AddObserver(vtkCommand::ErrorEvent, errors);
   view.Window->Render();
-  std::printf("aborted frame: %d abort checks, %zu progress events, last %.3f, errors %d\n",
-    checks, fractions.size(), fractions.empty() ? -1.0 : fractions.back(), errorCount);
+  std::printf("aborted frame: %d abort checks, %zu progress events, last %.3f, errors %d\n", checks,
+    fractions.size(), fractions.empty() ? -1.0 : fractions.back(), errorCount);
   check(checks >= 1, "the mapper asks the window whether to abort");
   check(!fractions.empty() && fractions.back() < 1.0, "the aborted frame stops early");
   check(errorCount == 0, "an abort asked for is not an error");

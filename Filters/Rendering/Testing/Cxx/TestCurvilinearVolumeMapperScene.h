@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The body of TestCurvilinearVolumeMapper and TestCurvilinearVolumeMapperShaded: render
 // the example scene once and compare the window with the baseline image. Test code only.
 #ifndef TestCurvilinearVolumeMapperScene_h

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The vtkVolume's matrix is honoured. The shaded example plume is rendered through a
 // vtkVolume that is rotated, translated and scaled, and compared with the same grid
 // transformed beforehand (vtkTransformFilter) and rendered through an identity vtkVolume,
@@ -33,8 +35,8 @@ bool CompareWithPretransformed(Views& views, vtkCurvilinearScene* scene, vtkStru
     moved.Setup(scene, grid);
   }
   const double* bounds = grid->GetBounds();
-  moved.Volume->SetOrigin(0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
-    0.5 * (bounds[4] + bounds[5]));
+  moved.Volume->SetOrigin(
+    0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]));
   moved.Volume->SetOrientation(12.0, 28.0, -17.0);
   moved.Volume->SetPosition(900.0, -400.0, 250.0);
   moved.Volume->SetScale(scale[0], scale[1], scale[2]);
