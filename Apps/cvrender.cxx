@@ -1,15 +1,20 @@
-// cvrender: renders a scene file (scene-format.md) with the curvilinear ray caster.
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
+// cvrender: renders a scene file (Docs/scene-format.md) with the curvilinear ray caster.
 //
 //   cvrender SCENE.json [--png OUT.png] [--raw OUT.npy] [--stats OUT.json] [--threads N]
 //            [--sample-distance D] [--locator walk|heuristic|fixed-step|exhaustive]
 //            [--early-termination T] [--blend composite|maximum|minimum] [--no-skipping]
+//            [--tolerance E] [--error-image OUT.npy]
 //
 // Needs no display. Any problem with the scene, the grid or the options is one message
 // on stderr and exit status 1.
+#include "CurvilinearSceneCaster.h"
 #include "vtkCurvilinearImageWriter.h"
 #include "vtkCurvilinearRayCaster.h"
 #include "vtkCurvilinearScene.h"
 
+#include "vtkCurvilinearSystem.h"
 #include "vtkFloatArray.h"
 #include "vtkNew.h"
 #include "vtkOutputWindow.h"
@@ -18,10 +23,12 @@
 #include "vtkStructuredGrid.h"
 #include "vtkTimerLog.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <string>
 
 namespace
@@ -32,11 +39,12 @@ int Fail(const std::string& message)
   return 1;
 }
 
-const char* Usage = "usage: cvrender SCENE.json [--png OUT.png] [--raw OUT.npy] [--stats OUT.json]\n"
-                    "         [--threads N] [--sample-distance D]\n"
-                    "         [--locator walk|heuristic|fixed-step|exhaustive]\n"
-                    "         [--early-termination T] [--blend composite|maximum|minimum]\n"
-                    "         [--no-skipping]\n";
+const char* Usage =
+  "usage: cvrender SCENE.json [--png OUT.png] [--raw OUT.npy] [--stats OUT.json]\n"
+  "         [--threads N] [--sample-distance D]\n"
+  "         [--locator walk|heuristic|fixed-step|exhaustive]\n"
+  "         [--early-termination T] [--blend composite|maximum|minimum]\n"
+  "         [--no-skipping] [--tolerance E] [--error-image OUT.npy]\n";
 
 bool ParseNumber(const std::string& text, double& value)
 {
@@ -56,6 +64,20 @@ const std::map<std::string, int> Blends = {
   { "maximum", vtkCurvilinearRayCaster::MAXIMUM_INTENSITY_BLEND },
   { "minimum", vtkCurvilinearRayCaster::MINIMUM_INTENSITY_BLEND },
 };
+/// A number for JSON: null when it is not finite (an unbounded step).
+std::string JsonNumber(double value)
+{
+  std::ostringstream text;
+  if (std::isfinite(value))
+  {
+    text << value;
+  }
+  else
+  {
+    text << "null";
+  }
+  return text.str();
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -64,15 +86,16 @@ int main(int argc, char* argv[])
   vtkNew<vtkStringOutputWindow> quiet;
   vtkOutputWindow::SetInstance(quiet);
 
-  std::string scenePath, pngPath, rawPath, statsPath;
+  std::string scenePath, pngPath, rawPath, statsPath, errorPath;
   int threads = 0;
-  double sampleDistance = -1.0, termination = -1.0;
+  double sampleDistance = -1.0, termination = -1.0, tolerance = -1.0;
   int locator = vtkCurvilinearRayCaster::CELL_WALK, blend = -1;
   bool skipping = true;
   for (int a = 1; a < argc; ++a)
   {
     const std::string arg = argv[a];
-    auto value = [&](std::string& out) {
+    auto value = [&](std::string& out)
+    {
       if (a + 1 >= argc)
       {
         return false;
@@ -87,13 +110,24 @@ int main(int argc, char* argv[])
       std::cout << Usage;
       return 0;
     }
-    else if (arg == "--png" || arg == "--raw" || arg == "--stats")
+    else if (arg == "--png" || arg == "--raw" || arg == "--stats" || arg == "--error-image")
     {
       if (!value(text))
       {
         return Fail(arg + " needs a file name");
       }
-      (arg == "--png" ? pngPath : arg == "--raw" ? rawPath : statsPath) = text;
+      (arg == "--png"        ? pngPath
+          : arg == "--raw"   ? rawPath
+          : arg == "--stats" ? statsPath
+                             : errorPath) = text;
+    }
+    else if (arg == "--tolerance")
+    {
+      if (!value(text) || !ParseNumber(text, number) || !(number >= 1e-6) || number > 255.0)
+      {
+        return Fail("--tolerance needs a number from 1e-6 to 255 (in 1/255 of RGBA)");
+      }
+      tolerance = number;
     }
     else if (arg == "--threads")
     {
@@ -158,7 +192,7 @@ int main(int argc, char* argv[])
     return Fail(std::string("no scene file given\n") + Usage);
   }
 
-  const std::string backend = vtkCurvilinearRayCaster::UseThreadedBackend();
+  const std::string backend = vtkCurvilinearSystem::UseThreadedBackend();
   vtkSMPTools::Initialize(threads);
 
   vtkNew<vtkTimerLog> total;
@@ -173,7 +207,7 @@ int main(int argc, char* argv[])
   load->StopTimer();
 
   vtkNew<vtkCurvilinearRayCaster> caster;
-  scene->Configure(caster);
+  curvilinear::ConfigureCaster(scene, caster);
   caster->SetLocatorStrategy(locator);
   caster->SetEmptySpaceSkipping(skipping);
   if (sampleDistance > 0.0)
@@ -184,6 +218,11 @@ int main(int argc, char* argv[])
   {
     caster->SetEarlyTerminationThreshold(termination);
   }
+  if (tolerance > 0.0)
+  {
+    caster->SetTolerance(tolerance);
+  }
+  caster->SetErrorEstimateOutput(!errorPath.empty());
   if (blend >= 0)
   {
     caster->SetBlendMode(blend);
@@ -202,6 +241,15 @@ int main(int argc, char* argv[])
     (!rawPath.empty() && !writer->WriteNPY(rawPath)))
   {
     return Fail(writer->GetErrorMessage());
+  }
+  if (!errorPath.empty())
+  {
+    vtkNew<vtkCurvilinearImageWriter> errors;
+    errors->SetImage(caster->GetErrorEstimate(), size[0], size[1]);
+    if (!errors->WriteNPY(errorPath))
+    {
+      return Fail(errors->GetErrorMessage());
+    }
   }
   total->StopTimer();
 
@@ -222,21 +270,27 @@ int main(int argc, char* argv[])
         << ", \"cells_visited\": " << stats.CellsVisited << ", \"walk_steps\": " << stats.WalkSteps
         << ", \"global_searches\": " << stats.GlobalSearches
         << ", \"points_compared\": " << stats.PointsCompared
-        << ", \"boundary_tests\": " << stats.BoundaryTests << "},\n"
+        << ", \"boundary_tests\": " << stats.BoundaryTests << ", \"jumps\": " << stats.Jumps
+        << ", \"face_tests\": " << stats.FaceTests << ", \"all_face_tests\": " << stats.AllFaceTests
+        << ", \"sub_pieces\": " << stats.SubPieces << ", \"evaluations\": " << stats.Evaluations
+        << ", \"shaded_samples\": " << stats.ShadedSamples << "},\n"
+        << "  \"estimated_error\": {\"rmse\": " << stats.EstimatedRMSE
+        << ", \"max\": " << stats.EstimatedMaximum << ", \"table\": " << stats.TableError << "},\n"
+        << "  \"tolerance\": " << caster->GetTolerance() << ",\n"
+        << "  \"termination_threshold\": " << caster->GetEffectiveTerminationThreshold() << ",\n"
         << "  \"image_size\": [" << size[0] << ", " << size[1] << "],\n"
         << "  \"grid_points\": " << grid->GetNumberOfPoints() << ",\n"
         << "  \"grid_bytes\": " << grid->GetActualMemorySize() * 1024 << ",\n"
         << "  \"acceleration_bytes\": " << stats.AccelerationBytes << ",\n"
-        << "  \"sample_distance\": " << caster->GetEffectiveSampleDistance() << ",\n"
+        << "  \"sample_distance\": " << JsonNumber(caster->GetEffectiveSampleDistance()) << ",\n"
         << "  \"locator\": " << caster->GetLocatorStrategy() << ",\n"
         << "  \"smp_backend\": \"" << backend << "\",\n"
         << "  \"threads\": " << vtkSMPTools::GetEstimatedNumberOfThreads() << "\n"
         << "}\n";
   }
-  std::cout << "cvrender: " << size[0] << " x " << size[1] << " in "
-            << 1000.0 * stats.RenderSeconds << " ms (prepare " << 1000.0 * stats.PrepareSeconds
-            << " ms, load " << 1000.0 * loadTime << " ms, total " << 1000.0 * totalTime
-            << " ms), " << stats.Samples << " samples, "
+  std::cout << "cvrender: " << size[0] << " x " << size[1] << " in " << 1000.0 * stats.RenderSeconds
+            << " ms (prepare " << 1000.0 * stats.PrepareSeconds << " ms, load " << 1000.0 * loadTime
+            << " ms, total " << 1000.0 * totalTime << " ms), " << stats.Samples << " samples, "
             << vtkSMPTools::GetEstimatedNumberOfThreads() << " threads (" << backend << ")\n";
   return 0;
 }

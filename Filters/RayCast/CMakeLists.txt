@@ -1,9 +1,12 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 set(classes
   vtkCurvilinearRayCaster)
 
 set(sources
   vtkCurvilinearBoundarySurface.cxx
   vtkCurvilinearFrame.cxx
+  vtkCurvilinearPreintegration.cxx
   vtkCurvilinearPreparedGrid.cxx
   vtkCurvilinearTileBins.cxx
   vtkCurvilinearTransferFunction.cxx)
@@ -13,8 +16,13 @@ set(private_headers
   vtkCurvilinearBoundarySurface.h
   vtkCurvilinearBricks.h
   vtkCurvilinearCellLocator.h
+  vtkCurvilinearCellMarcher.h
+  vtkCurvilinearCellWalk.h
   vtkCurvilinearFrame.h
   vtkCurvilinearGridView.h
+  vtkCurvilinearMarchCounters.h
+  vtkCurvilinearPieceIntegrator.h
+  vtkCurvilinearPreintegration.h
   vtkCurvilinearPreparedGrid.h
   vtkCurvilinearRayCamera.h
   vtkCurvilinearRayMarcher.h

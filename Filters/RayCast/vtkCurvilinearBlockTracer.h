@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkCurvilinearBlockTracer.h
  * @brief  Per-frame work of one grid (block): binning, a ray's stretches, and sampling.
@@ -22,6 +24,7 @@
 
 #include "vtkCurvilinearBoundarySurface.h"
 #include "vtkCurvilinearBricks.h"
+#include "vtkCurvilinearCellMarcher.h"
 #include "vtkCurvilinearRayMarcher.h"
 #include "vtkCurvilinearTileBins.h"
 
@@ -38,8 +41,9 @@ namespace vtkCurvilinear
 /// A block's view of one pixel's ray, filled by BlockTracer::Trace.
 struct BlockRay
 {
-  Vec3 Origin;    // in the block's local coordinates
-  Vec3 Direction; // unit
+  FramedRay Ray; // in the block's local coordinates (Grid*) and in the frame's
+  /// The ray crosses the box of the block's inverted cells: sampled at fixed steps.
+  bool NearFolds = false;
   std::vector<BoundaryHit> Hits;
   std::vector<RayInterval> Intervals;
   std::vector<Span> Spans;
@@ -60,10 +64,17 @@ struct BlockFrame
   const BoundarySurface* Boundary = nullptr;
   const Bricks* BrickSet = nullptr;
   const std::vector<long long>* VisibleBricks = nullptr; // null: no empty-space skipping
-  RayCamera Camera;      // in the block's local coordinates
-  Shading Lighting;      // lights in the block's local coordinates
+  RayCamera Camera;                                      // in the block's local coordinates
+  Shading Lighting;                                      // lights in the block's local coordinates
   MarchSettings Settings; // Settings.Shader is set by the tracer (to its Lighting, if on)
-  LocatorStrategy Strategy = LocatorStrategy::CellWalk;
+  /// The cell walk (CELL_WALK) runs in the frame's coordinates, relative to FrameOrigin
+  /// (world coordinates, the camera's position) for every block alike.
+  Vec3 FrameOrigin;
+  RayCamera FrameCamera;
+  Shading FrameLighting;
+  IntegrationSettings Integration; // Integration.Shader is set by the tracer
+  const std::vector<std::uint64_t>* VisibleBrickBits = nullptr; // null: no skipping
+  LocatorStrategy Strategy = vtkCurvilinearRayCaster::CELL_WALK;
   double DepthTolerance = 0.0; // crossings closer than this are one crossing
   /// The box of the cells turned inside out, empty unless cells fold over one another.
   /// Such cells can reach out through the boundary faces, and the fold, not a boundary
@@ -99,9 +110,13 @@ public:
   /// Keeps copies of the grid's view and the block's frame for the frame's duration.
   TypedBlockTracer(const GridT& grid, const BlockFrame& frame)
     : Grid(grid)
+    , FrameGrid(grid)
     , Frame(frame)
   {
     this->Frame.Settings.Shader = this->Frame.Lighting.Enabled ? &this->Frame.Lighting : nullptr;
+    this->Frame.Integration.Shader =
+      this->Frame.FrameLighting.Enabled ? &this->Frame.FrameLighting : nullptr;
+    this->FrameGrid.Origin = frame.FrameOrigin;
   }
 
   void Bin() override
@@ -113,12 +128,14 @@ public:
   bool Trace(int tile, int i, int j, double tNear, double tFar, BlockRay& ray,
     long long& boundaryTests) const override
   {
-    this->Frame.Camera.Ray(i, j, ray.Origin, ray.Direction);
+    this->Frame.Camera.Ray(i, j, ray.Ray.GridOrigin, ray.Ray.GridDirection);
+    const Vec3& origin = ray.Ray.GridOrigin;
+    const Vec3& direction = ray.Ray.GridDirection;
     // No cell lies outside the grid's box: a stretch that the boundary crossings leave
     // open (folded or degenerate boundaries) must not run on to the far plane.
     double tBoxNear, tBoxFar;
-    const Vec3 inverse(1.0 / ray.Direction[0], 1.0 / ray.Direction[1], 1.0 / ray.Direction[2]);
-    if (!this->Frame.BrickSet->GridBounds().Intersect(ray.Origin, inverse, tBoxNear, tBoxFar))
+    const Vec3 inverse(1.0 / direction[0], 1.0 / direction[1], 1.0 / direction[2]);
+    if (!this->Frame.BrickSet->GridBounds().Intersect(origin, inverse, tBoxNear, tBoxFar))
     {
       return false;
     }
@@ -133,31 +150,79 @@ public:
       return false; // the ray sees no brick that could be visible
     }
     this->FindIntervals(tile, i, j, ray, inverse, tNear, tFar, boundaryTests);
-    return !ray.Intervals.empty();
+    if (ray.Intervals.empty())
+    {
+      return false;
+    }
+    if (this->Frame.Strategy == vtkCurvilinearRayCaster::CELL_WALK)
+    {
+      this->Frame.FrameCamera.Ray(i, j, ray.Ray.Origin, ray.Ray.Direction);
+    }
+    return true;
   }
 
   std::unique_ptr<BlockMarcher> NewMarcher(
     const TransferFunction& transfer, MarchCounters& counters) const override
   {
-    return std::unique_ptr<BlockMarcher>(new Marcher(this->Grid, this->Frame, transfer, counters));
+    if (this->Frame.Strategy == vtkCurvilinearRayCaster::CELL_WALK)
+    {
+      return std::unique_ptr<BlockMarcher>(
+        new WalkMarcher(this->FrameGrid, this->Grid, this->Frame, transfer, counters));
+    }
+    return std::unique_ptr<BlockMarcher>(
+      new SampleMarcher(this->Grid, this->Frame, transfer, counters));
   }
 
 private:
-  class Marcher : public BlockMarcher
+  /// The report's locators and fixed steps (vtkCurvilinearRayMarcher.h).
+  class SampleMarcher : public BlockMarcher
   {
   public:
-    Marcher(const GridT& grid, const BlockFrame& frame, const TransferFunction& transfer,
+    SampleMarcher(const GridT& grid, const BlockFrame& frame, const TransferFunction& transfer,
       MarchCounters& counters)
       : Implementation(grid, *frame.BrickSet, transfer, frame.Settings, frame.Strategy, counters)
     {
     }
     bool March(const BlockRay& ray, const RayInterval& interval, Accumulator& result) override
     {
-      return this->Implementation.March(ray.Origin, ray.Direction, interval, ray.Spans, result);
+      return this->Implementation.March(
+        ray.Ray.GridOrigin, ray.Ray.GridDirection, interval, ray.Spans, result);
     }
 
   private:
     RayMarcher<GridT> Implementation;
+  };
+
+  /**
+   * The cell walk (vtkCurvilinearCellMarcher.h). Rays that cross the box of the grid's
+   * inverted cells are sampled at fixed steps as the report does, each sample located
+   * among the cells: where cells fold over one another no walk from face to face follows
+   * the ray, and the boundary faces may not bound the grid (the stretches that no boundary
+   * face bounds, where folded cells reach out of it, are sampled too).
+   */
+  class WalkMarcher : public BlockMarcher
+  {
+  public:
+    WalkMarcher(const GridT& frameGrid, const GridT& grid, const BlockFrame& frame,
+      const TransferFunction& transfer, MarchCounters& counters)
+      : Walk(frameGrid, grid, *frame.BrickSet, frame.VisibleBrickBits, frame.Integration,
+          frame.Settings, counters)
+      , Samples(grid, *frame.BrickSet, transfer, frame.Settings, frame.Strategy, counters)
+    {
+    }
+    bool March(const BlockRay& ray, const RayInterval& interval, Accumulator& result) override
+    {
+      if (interval.Uncovered || ray.NearFolds)
+      {
+        return this->Samples.March(
+          ray.Ray.GridOrigin, ray.Ray.GridDirection, interval, ray.Spans, result);
+      }
+      return this->Walk.March(ray.Ray, interval, ray.Spans, result);
+    }
+
+  private:
+    CellMarcher<GridT> Walk;
+    RayMarcher<GridT> Samples;
   };
 
   void BinBricks()
@@ -200,23 +265,26 @@ private:
     std::vector<Vec3> projected; // per face point: pixel x, pixel y, depth (NaN: unprojectable)
     for (int face = 0; face < 6; ++face)
     {
-      const int pointsA = boundary.FaceCells(face, 0) + 1, pointsB = boundary.FaceCells(face, 1) + 1;
+      const int pointsA = boundary.FaceCells(face, 0) + 1,
+                pointsB = boundary.FaceCells(face, 1) + 1;
       projected.resize(static_cast<std::size_t>(pointsA) * pointsB);
-      vtkSMPTools::For(0, pointsB, [&](vtkIdType first, vtkIdType last) {
-        for (vtkIdType b = first; b < last; ++b)
+      vtkSMPTools::For(0, pointsB,
+        [&](vtkIdType first, vtkIdType last)
         {
-          for (int a = 0; a < pointsA; ++a)
+          for (vtkIdType b = first; b < last; ++b)
           {
-            const Vec3 p = this->Grid.Point(boundary.FacePoint(face, a, static_cast<int>(b)));
-            Vec3& out = projected[static_cast<std::size_t>(b) * pointsA + a];
-            if (!camera.Project(p, out[0], out[1]))
+            for (int a = 0; a < pointsA; ++a)
             {
-              out[0] = out[1] = std::nan("");
+              const Vec3 p = this->Grid.Point(boundary.FacePoint(face, a, static_cast<int>(b)));
+              Vec3& out = projected[static_cast<std::size_t>(b) * pointsA + a];
+              if (!camera.Project(p, out[0], out[1]))
+              {
+                out[0] = out[1] = std::nan("");
+              }
+              out[2] = camera.Depth(p);
             }
-            out[2] = camera.Depth(p);
           }
-        }
-      });
+        });
       const long long firstQuad = boundary.FirstQuad(face);
       for (int b = 0; b + 1 < pointsB; ++b)
       {
@@ -229,7 +297,8 @@ private:
           PixelRect rect;
           if (RectOfProjected(camera, corner, 4, rect) && this->ReachesBoxes(rect))
           {
-            this->Quads.Add(static_cast<int>(firstQuad + static_cast<long long>(b) * (pointsA - 1) + a), rect);
+            this->Quads.Add(
+              static_cast<int>(firstQuad + static_cast<long long>(b) * (pointsA - 1) + a), rect);
           }
         }
       }
@@ -254,8 +323,8 @@ private:
   }
 
   /// Stretches of the ray inside non-transparent brick boxes; false if there are none.
-  bool FindSpans(int tile, int i, int j, BlockRay& ray, const Vec3& inverse, double tNear,
-    double tFar) const
+  bool FindSpans(
+    int tile, int i, int j, BlockRay& ray, const Vec3& inverse, double tNear, double tFar) const
   {
     std::vector<Span>& spans = ray.Spans;
     spans.clear();
@@ -273,13 +342,13 @@ private:
       }
       double t0, t1;
       const Box& box = this->Frame.BrickSet->Bounds(visible[this->Boxes.Item(n)]);
-      if (box.Intersect(ray.Origin, inverse, t0, t1))
+      if (box.Intersect(ray.Ray.GridOrigin, inverse, t0, t1))
       {
         t0 = std::max(t0, tNear);
         t1 = std::min(t1, tFar);
         if (t0 <= t1)
         {
-          spans.push_back({ t0, t1 });
+          spans.push_back({ t0, t1, visible[this->Boxes.Item(n)] });
         }
       }
     }
@@ -326,19 +395,22 @@ private:
       {
         points[c] = this->Grid.Point(corners[c]);
       }
-      boundary.IntersectQuad(q, ray.Origin, ray.Direction, points, cell, ray.Hits);
+      boundary.IntersectQuad(q, ray.Ray.GridOrigin, ray.Ray.GridDirection, points, cell, ray.Hits);
       ++boundaryTests;
     }
     BuildIntervals(ray.Hits, tNear, tFar, this->Frame.DepthTolerance, ray.Intervals);
     double t0, t1;
-    if (!this->Frame.InvertedCells.Empty() &&
-      this->Frame.InvertedCells.Intersect(ray.Origin, inverse, t0, t1))
+    ray.NearFolds = !this->Frame.InvertedCells.Empty() &&
+      this->Frame.InvertedCells.Intersect(ray.Ray.GridOrigin, inverse, t0, t1) &&
+      std::max(t0, tNear) <= std::min(t1, tFar);
+    if (ray.NearFolds)
     {
       AddUncovered(RayInterval{ std::max(t0, tNear), std::min(t1, tFar), -1 }, ray.Intervals);
     }
   }
 
   const GridT Grid;
+  GridT FrameGrid; // the same grid, in the frame's coordinates
   BlockFrame Frame;
   TileBins Quads;
   TileBins Boxes;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Boundary faces of a structured grid and ray-in-grid intervals (see the header).
 // Compiled with floating-point contraction off, so that a patch and its neighbour compute
 // the quantities of their shared edge identically.
@@ -43,7 +45,7 @@ void WatertightRay::Set(const Vec3& origin, const Vec3& direction)
  * (a, b, c); on a hit, the depth and whether (b - a) x (c - a) faces against the ray.
  */
 bool IntersectTriangle(const WatertightRay& ray, const Vec3& a, const Vec3& b, const Vec3& c,
-  double& t, bool& facesRay)
+  double& t, bool& facesRay, double weights[3])
 {
   const Vec3 A = a - ray.Origin, B = b - ray.Origin, C = c - ray.Origin;
   const int kx = ray.Kx, ky = ray.Ky, kz = ray.Kz;
@@ -80,16 +82,48 @@ bool IntersectTriangle(const WatertightRay& ray, const Vec3& a, const Vec3& b, c
   }
   const double Az = ray.Sz * A[kz], Bz = ray.Sz * B[kz], Cz = ray.Sz * C[kz];
   t = (U * Az + V * Bz + W * Cz) / det;
+  weights[0] = U / det;
+  weights[1] = V / det;
+  weights[2] = W / det;
   // det = -(n . D) / |D_kz| for n = (b - a) x (c - a), whichever axis kz is.
   facesRay = det > 0.0;
   return true;
 }
 
+/**
+ * Patch coordinates of a point of a patch whose edge `edge` (from corner edge to corner
+ * edge + 1) is collapsed, from its barycentric weights w in the triangle of corners
+ * edge + 1, edge + 2, edge + 3: the bilinear map is then the triangle fan from the
+ * collapsed corner, whose inverse follows from which weights multiply which corners.
+ */
+void TriangleCoordinates(int edge, const double w[3], double& u, double& v)
+{
+  auto ratio = [](double x, double sum) { return sum > 0.0 ? x / sum : 0.5; };
+  switch (edge)
+  {
+    case 0: // c0 = c1; w: c1, c2, c3
+      v = w[1] + w[2];
+      u = ratio(w[1], v);
+      break;
+    case 1: // c1 = c2; w: c2, c3, c0
+      u = w[0];
+      v = ratio(w[1], w[1] + w[2]);
+      break;
+    case 2: // c2 = c3; w: c3, c0, c1
+      v = w[0];
+      u = ratio(w[2], w[1] + w[2]);
+      break;
+    default: // c3 = c0; w: c0, c1, c2
+      u = w[1] + w[2];
+      v = ratio(w[2], u);
+      break;
+  }
+}
 } // namespace
 
 //------------------------------------------------------------------------------
-int IntersectPatch(const Vec3& origin, const Vec3& direction, const Vec3 corners[4],
-  double t[2], bool facesRay[2])
+int IntersectPatchCoordinates(const Vec3& origin, const Vec3& direction, const Vec3 corners[4],
+  PatchHit hits[2], bool orientation)
 {
   // A patch with a collapsed edge (a pole, a wedge) is the flat triangle of its other
   // three corners: the watertight triangle test is exact there, and keeps rays through
@@ -105,7 +139,13 @@ int IntersectPatch(const Vec3& origin, const Vec3& direction, const Vec3 corners
       const Vec3& b = corners[(edge + 2) % 4];
       const Vec3& c = corners[(edge + 3) % 4];
       // (b - a) x (c - a) has the orientation of dB/du x dB/dv.
-      return IntersectTriangle(ray, a, b, c, t[0], facesRay[0]) ? 1 : 0;
+      double w[3];
+      if (!IntersectTriangle(ray, a, b, c, hits[0].T, hits[0].FacesRay, w))
+      {
+        return 0;
+      }
+      TriangleCoordinates(edge, w, hits[0].U, hits[0].V);
+      return 1;
     }
   }
 
@@ -143,7 +183,7 @@ int IntersectPatch(const Vec3& origin, const Vec3& direction, const Vec3 corners
       roots[candidates++] = a / q;
     }
   }
-  int hits = 0;
+  int count = 0;
   for (int r = 0; r < candidates; ++r)
   {
     const double u = roots[r];
@@ -161,18 +201,36 @@ int IntersectPatch(const Vec3& origin, const Vec3& direction, const Vec3 corners
       continue; // the ray runs along the segment
     }
     const Vec3 m = Cross(n, pa);
-    const double v = Dot(m, direction) / length2;
+    const double inverseLength2 = 1.0 / length2;
+    const double v = Dot(m, direction) * inverseLength2;
     if (!(v >= -tolerance && v <= 1.0 + tolerance))
     {
       continue;
     }
-    t[hits] = Dot(m, pb) / length2;
-    // dB/du x dB/dv at (u, v).
-    const Vec3 du = (1.0 - v) * e10 + v * (corners[2] - corners[3]);
-    facesRay[hits] = Dot(Cross(du, pb), direction) < 0.0;
-    ++hits;
+    hits[count] = { Dot(m, pb) * inverseLength2, u, v, false };
+    if (orientation)
+    {
+      // dB/du x dB/dv at (u, v).
+      const Vec3 du = (1.0 - v) * e10 + v * (corners[2] - corners[3]);
+      hits[count].FacesRay = Dot(Cross(du, pb), direction) < 0.0;
+    }
+    ++count;
   }
-  return hits;
+  return count;
+}
+
+//------------------------------------------------------------------------------
+int IntersectPatch(
+  const Vec3& origin, const Vec3& direction, const Vec3 corners[4], double t[2], bool facesRay[2])
+{
+  PatchHit hits[2];
+  const int count = IntersectPatchCoordinates(origin, direction, corners, hits, true);
+  for (int n = 0; n < count; ++n)
+  {
+    t[n] = hits[n].T;
+    facesRay[n] = hits[n].FacesRay;
+  }
+  return count;
 }
 
 //------------------------------------------------------------------------------
@@ -183,21 +241,22 @@ void BuildIntervals(std::vector<BoundaryHit>& hits, double tNear, double tFar, d
   // Hits at a NaN or infinite depth (degenerate patches of non-finite size) cross
   // nothing: dropped, as a NaN would otherwise never join a run below.
   hits.erase(std::remove_if(hits.begin(), hits.end(),
-               [tNear, tolerance](const BoundaryHit& h) {
-                 return !(h.T >= tNear - tolerance) || !std::isfinite(h.T);
-               }),
+               [tNear, tolerance](const BoundaryHit& h)
+               { return !(h.T >= tNear - tolerance) || !std::isfinite(h.T); }),
     hits.end());
-  std::sort(hits.begin(), hits.end(), [](const BoundaryHit& x, const BoundaryHit& y) {
-    if (x.T != y.T)
+  std::sort(hits.begin(), hits.end(),
+    [](const BoundaryHit& x, const BoundaryHit& y)
     {
-      return x.T < y.T;
-    }
-    if (x.Entering != y.Entering)
-    {
-      return !x.Entering; // leaving first: a seam closes one interval and opens the next
-    }
-    return x.Cell < y.Cell;
-  });
+      if (x.T != y.T)
+      {
+        return x.T < y.T;
+      }
+      if (x.Entering != y.Entering)
+      {
+        return !x.Entering; // leaving first: a seam closes one interval and opens the next
+      }
+      return x.Cell < y.Cell;
+    });
 
   // Collapse each run of nearly equal depths into at most one exit and one entry.
   struct Crossing
@@ -206,13 +265,14 @@ void BuildIntervals(std::vector<BoundaryHit>& hits, double tNear, double tFar, d
     bool Leaves;
     bool Enters;
     long long EntryCell;
+    int EntryFace;
   };
   std::vector<Crossing> crossings;
   crossings.reserve(hits.size());
   int inside = 0; // layers of grid around tNear: exits minus entries beyond it
   for (std::size_t first = 0; first < hits.size();)
   {
-    Crossing crossing{ hits[first].T, false, false, -1 };
+    Crossing crossing{ hits[first].T, false, false, -1, -1 };
     std::size_t last = first;
     // The first hit always belongs to its run, so that the scan advances whatever the
     // tolerance.
@@ -224,6 +284,7 @@ void BuildIntervals(std::vector<BoundaryHit>& hits, double tNear, double tFar, d
         if (!crossing.Enters)
         {
           crossing.EntryCell = hits[last].Cell;
+          crossing.EntryFace = hits[last].Face;
         }
         crossing.Enters = true;
       }
@@ -240,13 +301,16 @@ void BuildIntervals(std::vector<BoundaryHit>& hits, double tNear, double tFar, d
   int depth = std::max(0, inside);
   double openedAt = tNear;
   long long openedCell = -1;
-  auto close = [&](double t) {
+  int openedFace = -1;
+  auto close = [&](double t)
+  {
     const double t0 = std::max(openedAt, tNear), t1 = std::min(t, tFar);
     // An interval without a finite end (a broken boundary that is never left) has no
     // samples to take.
     if (t1 > t0 && std::isfinite(t1 - t0))
     {
-      intervals.push_back({ t0, t1, openedAt >= tNear ? openedCell : -1 });
+      const bool entered = openedAt >= tNear;
+      intervals.push_back({ t0, t1, entered ? openedCell : -1, entered ? openedFace : -1 });
     }
   };
   for (const Crossing& crossing : crossings)
@@ -264,6 +328,7 @@ void BuildIntervals(std::vector<BoundaryHit>& hits, double tNear, double tFar, d
       {
         openedAt = crossing.T;
         openedCell = crossing.EntryCell;
+        openedFace = crossing.EntryFace;
       }
     }
   }
@@ -284,13 +349,13 @@ void AddUncovered(const RayInterval& added, std::vector<RayInterval>& intervals)
     const double t0 = intervals[n].T0, t1 = intervals[n].T1;
     if (t0 > from)
     {
-      intervals.push_back({ from, std::min(t0, added.T1), -1 });
+      intervals.push_back({ from, std::min(t0, added.T1), -1, -1, true });
     }
     from = std::max(from, t1);
   }
   if (from < added.T1)
   {
-    intervals.push_back({ from, added.T1, -1 });
+    intervals.push_back({ from, added.T1, -1, -1, true });
   }
   std::sort(intervals.begin(), intervals.end(),
     [](const RayInterval& x, const RayInterval& y) { return x.T0 < y.T0; });
@@ -318,13 +383,20 @@ long long BoundarySurface::FacePoint(int face, int a, int b) const
 }
 
 //------------------------------------------------------------------------------
-void BoundarySurface::Quad(long long q, long long corners[4], long long& cell) const
+int BoundarySurface::FaceOfQuad(long long q) const
 {
   int face = 0;
   while (q >= this->FaceOffsets[face + 1])
   {
     ++face;
   }
+  return face;
+}
+
+//------------------------------------------------------------------------------
+void BoundarySurface::Quad(long long q, long long corners[4], long long& cell) const
+{
+  const int face = this->FaceOfQuad(q);
   int normalAxis, axisA, axisB, layer;
   this->FaceAxes(face, normalAxis, axisA, axisB, layer);
   const long long local = q - this->FaceOffsets[face];
@@ -353,9 +425,10 @@ void BoundarySurface::IntersectQuad(long long q, const Vec3& origin, const Vec3&
   double t[2];
   bool facesRay[2];
   const int count = IntersectPatch(origin, direction, corners, t, facesRay);
+  const int face = this->FaceOfQuad(q);
   for (int n = 0; n < count; ++n)
   {
-    hits.push_back({ t[n], facesRay[n] != inward, cell });
+    hits.push_back({ t[n], facesRay[n] != inward, cell, face });
   }
 }
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkCurvilinearBoundarySurface.h
  * @brief  The six boundary faces of a structured grid and where a ray is inside the grid.
@@ -8,11 +10,11 @@
  * Reshetov, "Cool Patches", Ray Tracing Gems 2019), so a ray's stretch inside the grid is
  * exactly where the cells are, also for strongly twisted faces that two triangles would
  * misplace. A line may cross a patch twice. A patch with a collapsed edge (poles, wedges)
- * is a flat triangle, intersected with the watertight test of Woop, Benthin and Wald. Patch coordinates are accepted with a small
- * tolerance beyond [0,1]: a ray through an edge or a vertex shared by several patches is
- * then seen by all of them, and the crossings at the same depth with the same sense are
- * merged into one, so no ray slips between faces (and coincident faces, periodic seams or
- * C-grid cuts, give an exit and an entry at the same depth). Sorted crossings with their
+ * is a flat triangle, intersected with the watertight test of Woop, Benthin and Wald. Patch
+ * coordinates are accepted with a small tolerance beyond [0,1]: a ray through an edge or a vertex
+ * shared by several patches is then seen by all of them, and the crossings at the same depth with
+ * the same sense are merged into one, so no ray slips between faces (and coincident faces, periodic
+ * seams or C-grid cuts, give an exit and an entry at the same depth). Sorted crossings with their
  * sense (entering or leaving) give the intervals of the ray inside the grid, for any
  * number of re-entries (non-convex grids), together with the boundary cell each interval
  * starts in. Quads are implicit (face, a, b); the only stored data is one bit per quad
@@ -35,6 +37,7 @@ struct BoundaryHit
   double T;
   bool Entering;
   long long Cell;
+  int Face = -1; // the grid face crossed, numbered as BoundarySurface's faces
 };
 
 /// A stretch of a ray inside the grid. EntryCell is -1 when the ray starts inside.
@@ -43,15 +46,35 @@ struct RayInterval
   double T0;
   double T1;
   long long EntryCell;
+  int EntryFace = -1;     // the face of EntryCell the ray enters through (-1: none)
+  bool Uncovered = false; // added by AddUncovered: no boundary face bounds it
 };
+
+/// A crossing of a ray with a bilinear patch: depth, patch coordinates, orientation.
+struct PatchHit
+{
+  double T;
+  double U, V;   // along the patch's edges c0 -> c1 and c0 -> c3
+  bool FacesRay; // dB/du x dB/dv faces against the ray's direction
+};
+
+/**
+ * IntersectPatch with the patch coordinates of each crossing (FacesRay only if orientation
+ * is asked for; the triangle of a collapsed patch always has it). The result is a function of
+ * the ray and of the four corners in their order only, so that two cells sharing a face,
+ * or a block's boundary face and the same face inside the whole grid, see the same
+ * crossing bit for bit.
+ */
+int IntersectPatchCoordinates(const Vec3& origin, const Vec3& direction, const Vec3 corners[4],
+  PatchHit hits[2], bool orientation);
 
 /**
  * Crossings of the line origin + t direction with the bilinear patch of corners c0 (0,0),
  * c1 (1,0), c2 (1,1), c3 (0,1): up to two, each with its depth t (any sign) and whether
  * the patch normal dB/du x dB/dv faces against the direction. Returns their number.
  */
-int IntersectPatch(const Vec3& origin, const Vec3& direction, const Vec3 corners[4],
-  double t[2], bool facesRay[2]);
+int IntersectPatch(
+  const Vec3& origin, const Vec3& direction, const Vec3 corners[4], double t[2], bool facesRay[2]);
 
 /**
  * Turns the crossings of one ray (any order) into the sorted intervals where the ray is
@@ -97,6 +120,9 @@ public:
    */
   void Quad(long long q, long long corners[4], long long& cell) const;
 
+  /// The face (0 to 5) quad q lies on.
+  int FaceOfQuad(long long q) const;
+
   /// Whether the patch normal of quad q (dB/du x dB/dv) points into the grid.
   bool FacesInward(long long q) const
   {
@@ -131,8 +157,8 @@ void BoundarySurface::Build(const GridT& grid)
   {
     int normalAxis, axisA, axisB, layer;
     this->FaceAxes(face, normalAxis, axisA, axisB, layer);
-    this->FaceOffsets[face + 1] = this->FaceOffsets[face] +
-      static_cast<long long>(grid.CellDims[axisA]) * grid.CellDims[axisB];
+    this->FaceOffsets[face + 1] =
+      this->FaceOffsets[face] + static_cast<long long>(grid.CellDims[axisA]) * grid.CellDims[axisB];
   }
   const long long quads = this->NumberOfQuads();
   this->InwardBits.assign(static_cast<std::size_t>((quads + 63) / 64), 0);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkCurvilinearBricks.h
  * @brief  Bricks of cells with their world bounds and scalar ranges, and a tree over them.
@@ -111,11 +113,19 @@ public:
   }
   const Box& Bounds(long long brick) const { return this->Boxes[static_cast<std::size_t>(brick)]; }
   /// The box around every brick (empty for a grid without cells).
-  const Box& GridBounds() const { return this->Nodes.empty() ? this->EmptyBox : this->Nodes[0].Bounds; }
+  const Box& GridBounds() const
+  {
+    return this->Nodes.empty() ? this->EmptyBox : this->Nodes[0].Bounds;
+  }
   float RangeMin(long long brick) const { return this->Ranges[2 * brick]; }
   float RangeMax(long long brick) const { return this->Ranges[2 * brick + 1]; }
   /// Cell index range [lo, hi) of a brick.
   void CellRange(long long brick, int lo[3], int hi[3]) const;
+  /// The brick holding cell ijk.
+  long long BrickOfCell(const int ijk[3]) const
+  {
+    return this->BrickId(ijk[0] / BrickCells, ijk[1] / BrickCells, ijk[2] / BrickCells);
+  }
 
   /**
    * Calls visit(brick) for each brick whose box contains p, in a fixed order, until
@@ -140,7 +150,9 @@ private:
   int BuildNode(const int lo[3], const int hi[3]);
   long long BrickId(int i, int j, int k) const
   {
-    return i + static_cast<long long>(this->BrickDims[0]) * (j + static_cast<long long>(this->BrickDims[1]) * k);
+    return i +
+      static_cast<long long>(this->BrickDims[0]) *
+      (j + static_cast<long long>(this->BrickDims[1]) * k);
   }
 
   GridIndexSpace Index;
@@ -246,7 +258,8 @@ void Bricks::BuildRanges(const GridT& grid)
     int lo[3], hi[3];
     this->CellRange(brick, lo, hi);
     double low = HUGE_VAL, high = -HUGE_VAL;
-    auto add = [&low, &high](double value) {
+    auto add = [&low, &high](double value)
+    {
       if (!std::isnan(value))
       {
         low = std::min(low, value);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkCurvilinearCellLocator.h
  * @brief  Finds the cell containing each sample of a ray, using the previous sample's cell.
@@ -25,6 +27,7 @@
 
 #include "vtkCurvilinearBricks.h"
 #include "vtkCurvilinearGridView.h"
+#include "vtkCurvilinearRayCaster.h" // for the locator strategies
 
 #include <algorithm>
 #include <cmath>
@@ -32,19 +35,14 @@
 namespace vtkCurvilinear
 {
 
-enum class LocatorStrategy
-{
-  CellWalk = 0,
-  NearestPointHeuristic = 1,
-  NearestPointFixedStep = 2,
-  Exhaustive = 3
-};
+/// The caster's point location strategies (vtkCurvilinearRayCaster::LocatorStrategies).
+using LocatorStrategy = vtkCurvilinearRayCaster::LocatorStrategies;
 
 /// Work counters of one thread; summed over threads after a frame.
 struct LocatorCounters
 {
-  long long CellsVisited = 0;  // cells whose geometry was loaded
-  long long WalkSteps = 0;     // moves from a cell to a neighbour
+  long long CellsVisited = 0;   // cells whose geometry was loaded
+  long long WalkSteps = 0;      // moves from a cell to a neighbour
   long long GlobalSearches = 0; // samples that needed the brick search
   long long PointsCompared = 0; // grid points compared by nearest-point searches
 };
@@ -53,8 +51,8 @@ template <typename GridT>
 class CellLocator
 {
 public:
-  CellLocator(const GridT& grid, const Bricks& bricks, LocatorStrategy strategy,
-    LocatorCounters& counters)
+  CellLocator(
+    const GridT& grid, const Bricks& bricks, LocatorStrategy strategy, LocatorCounters& counters)
     : Grid(grid)
     , BrickTree(bricks)
     , Strategy(strategy)
@@ -87,7 +85,7 @@ public:
     {
       found = this->LocateGlobally(p);
     }
-    else if (this->Strategy == LocatorStrategy::CellWalk)
+    else if (this->Strategy == vtkCurvilinearRayCaster::CELL_WALK)
     {
       found = this->Walk(p);
     }
@@ -112,8 +110,7 @@ public:
 private:
   void Load(const int ijk[3])
   {
-    if (this->HasCell && ijk[0] == this->Ijk[0] && ijk[1] == this->Ijk[1] &&
-      ijk[2] == this->Ijk[2])
+    if (this->HasCell && ijk[0] == this->Ijk[0] && ijk[1] == this->Ijk[1] && ijk[2] == this->Ijk[2])
     {
       return;
     }
@@ -186,8 +183,8 @@ private:
     {
       // First-order prediction from the previous sample.
       this->R = this->R + this->InverseJacobian * (p - this->LastPoint);
-      this->R = { std::max(-4.0, std::min(5.0, this->R[0])), std::max(-4.0, std::min(5.0, this->R[1])),
-        std::max(-4.0, std::min(5.0, this->R[2])) };
+      this->R = { std::max(-4.0, std::min(5.0, this->R[0])),
+        std::max(-4.0, std::min(5.0, this->R[1])), std::max(-4.0, std::min(5.0, this->R[2])) };
     }
     return this->WalkFromCurrentCell(p);
   }
@@ -253,16 +250,16 @@ private:
     {
       this->NearestPointOfCurrentCell(p);
     }
-    if (this->Strategy == LocatorStrategy::Exhaustive)
+    if (this->Strategy == vtkCurvilinearRayCaster::EXHAUSTIVE)
     {
-      this->SearchNearestPoint(p, 0, 0, 0, this->Grid.PointDims[0] - 1,
-        this->Grid.PointDims[1] - 1, this->Grid.PointDims[2] - 1);
+      this->SearchNearestPoint(p, 0, 0, 0, this->Grid.PointDims[0] - 1, this->Grid.PointDims[1] - 1,
+        this->Grid.PointDims[2] - 1);
     }
     else
     {
-      const bool widen = this->Strategy == LocatorStrategy::NearestPointHeuristic;
-      const int largest =
-        std::max(this->Grid.PointDims[0], std::max(this->Grid.PointDims[1], this->Grid.PointDims[2]));
+      const bool widen = this->Strategy == vtkCurvilinearRayCaster::NEAREST_POINT_HEURISTIC;
+      const int largest = std::max(
+        this->Grid.PointDims[0], std::max(this->Grid.PointDims[1], this->Grid.PointDims[2]));
       for (int range = 1;; range *= 2)
       {
         const int* c = this->NearestPoint;
@@ -347,31 +344,33 @@ private:
   bool LocateGlobally(const Vec3& p)
   {
     ++this->Counters.GlobalSearches;
-    const bool found = this->BrickTree.VisitBricksContaining(p, [this, &p](long long brick) {
-      int lo[3], hi[3];
-      this->BrickTree.CellRange(brick, lo, hi);
-      for (int k = lo[2]; k < hi[2]; ++k)
+    const bool found = this->BrickTree.VisitBricksContaining(p,
+      [this, &p](long long brick)
       {
-        for (int j = lo[1]; j < hi[1]; ++j)
+        int lo[3], hi[3];
+        this->BrickTree.CellRange(brick, lo, hi);
+        for (int k = lo[2]; k < hi[2]; ++k)
         {
-          for (int i = lo[0]; i < hi[0]; ++i)
+          for (int j = lo[1]; j < hi[1]; ++j)
           {
-            if (this->CellMayContain(i, j, k, p))
+            for (int i = lo[0]; i < hi[0]; ++i)
             {
-              const int ijk[3] = { i, j, k };
-              this->Load(ijk);
-              if (InverseMapInside(this->Geometry, p, this->R, this->InverseJacobian,
-                    this->HasInverse))
+              if (this->CellMayContain(i, j, k, p))
               {
-                return true;
+                const int ijk[3] = { i, j, k };
+                this->Load(ijk);
+                if (InverseMapInside(
+                      this->Geometry, p, this->R, this->InverseJacobian, this->HasInverse))
+                {
+                  return true;
+                }
               }
             }
           }
         }
-      }
-      return false;
-    });
-    if (found && this->Strategy != LocatorStrategy::CellWalk)
+        return false;
+      });
+    if (found && this->Strategy != vtkCurvilinearRayCaster::CELL_WALK)
     {
       this->NearestPointOfCurrentCell(p);
     }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // One frame over one or more blocks, and fragment compositing (see the header).
 #include "vtkCurvilinearFrame.h"
 
@@ -15,6 +17,11 @@ namespace vtkCurvilinear
 void FrameCounters::Add(const FrameCounters& other)
 {
   this->March.Samples += other.March.Samples;
+  this->March.Jumps += other.March.Jumps;
+  this->March.Walk.Add(other.March.Walk);
+  this->March.Integration.Add(other.March.Integration);
+  this->EstimateSquares += other.EstimateSquares;
+  this->EstimateMaximum = std::max(this->EstimateMaximum, other.EstimateMaximum);
   this->March.Locator.CellsVisited += other.March.Locator.CellsVisited;
   this->March.Locator.WalkSteps += other.March.Locator.WalkSteps;
   this->March.Locator.GlobalSearches += other.March.Locator.GlobalSearches;
@@ -68,7 +75,8 @@ public:
       scratch.Rays.resize(this->Blocks.size());
       for (const BlockTracer* block : this->Blocks)
       {
-        scratch.Marchers.push_back(block->NewMarcher(*this->Settings.Transfer, scratch.Counters.March));
+        scratch.Marchers.push_back(
+          block->NewMarcher(*this->Settings.Transfer, scratch.Counters.March));
       }
     }
     for (vtkIdType tile = begin; tile < end; ++tile)
@@ -120,7 +128,8 @@ public:
     // Within a tile, fragments are stored pixel by pixel in row-major order.
     for (std::size_t tile = 0; tile < this->TileFragments.size(); ++tile)
     {
-      const int tx = static_cast<int>(tile) % this->TilesX, ty = static_cast<int>(tile) / this->TilesX;
+      const int tx = static_cast<int>(tile) % this->TilesX,
+                ty = static_cast<int>(tile) / this->TilesX;
       std::size_t next = 0;
       for (int j = ty * TileSize; j < std::min(camera.Height, (ty + 1) * TileSize); ++j)
       {
@@ -140,7 +149,8 @@ private:
   struct Scratch
   {
     std::vector<BlockRay> Rays;
-    std::vector<std::shared_ptr<BlockMarcher>> Marchers; // shared_ptr: scratch is copied from an empty exemplar
+    std::vector<std::shared_ptr<BlockMarcher>>
+      Marchers; // shared_ptr: scratch is copied from an empty exemplar
     std::vector<Stretch> Stretches;
     FrameCounters Counters;
   };
@@ -166,6 +176,11 @@ private:
     const std::size_t pixel = static_cast<std::size_t>(j) * camera.Width + i;
     float* rgba = this->Image + 4 * pixel;
     rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0f;
+    float* error = this->Settings.ErrorImage ? this->Settings.ErrorImage + 4 * pixel : nullptr;
+    if (error)
+    {
+      error[0] = error[1] = error[2] = error[3] = 0.0f;
+    }
     if (this->SeesAbort())
     {
       return;
@@ -173,9 +188,11 @@ private:
     ++scratch.Counters.Rays;
     Vec3 origin, direction;
     camera.Ray(i, j, origin, direction);
-    const double tNear = camera.Parallel ? this->Settings.NearPlaneDistance
-                                         : this->Settings.NearPlaneDistance / Dot(direction, camera.Direction);
-    const double tFar = this->Settings.RayEnd ? static_cast<double>(this->Settings.RayEnd[pixel]) : HUGE_VAL;
+    const double tNear = camera.Parallel
+      ? this->Settings.NearPlaneDistance
+      : this->Settings.NearPlaneDistance / Dot(direction, camera.Direction);
+    const double tFar =
+      this->Settings.RayEnd ? static_cast<double>(this->Settings.RayEnd[pixel]) : HUGE_VAL;
     if (!(tFar > tNear))
     {
       return;
@@ -188,7 +205,8 @@ private:
       {
         for (std::size_t k = 0; k < ray.Intervals.size(); ++k)
         {
-          scratch.Stretches.push_back({ ray.Intervals[k].T0, static_cast<int>(b), static_cast<int>(k) });
+          scratch.Stretches.push_back(
+            { ray.Intervals[k].T0, static_cast<int>(b), static_cast<int>(k) });
         }
       }
     }
@@ -196,9 +214,12 @@ private:
     {
       return;
     }
-    std::sort(scratch.Stretches.begin(), scratch.Stretches.end(), [](const Stretch& x, const Stretch& y) {
-      return x.T0 != y.T0 ? x.T0 < y.T0 : (x.Block != y.Block ? x.Block < y.Block : x.Index < y.Index);
-    });
+    std::sort(scratch.Stretches.begin(), scratch.Stretches.end(),
+      [](const Stretch& x, const Stretch& y)
+      {
+        return x.T0 != y.T0 ? x.T0 < y.T0
+                            : (x.Block != y.Block ? x.Block < y.Block : x.Index < y.Index);
+      });
     Accumulator result;
     result.Reset(this->Settings.Blend);
     for (const Stretch& stretch : scratch.Stretches)
@@ -229,13 +250,36 @@ private:
     if (!this->KeepFragments)
     {
       result.Finish(*this->Settings.Transfer, this->Settings.Blend, rgba);
+      this->AddEstimate(result, error, scratch.Counters);
     }
   }
 
-  void AddFragment(int tile, std::size_t pixel, const RayInterval& interval, const Accumulator& result)
+  /// The pixel's estimated error, into the image of estimates (if any) and the counters.
+  void AddEstimate(const Accumulator& result, float* error, FrameCounters& counters) const
+  {
+    if (this->Settings.Blend != vtkCurvilinearRayCaster::COMPOSITE_BLEND)
+    {
+      return;
+    }
+    float estimate[4];
+    result.Estimate(estimate);
+    for (int k = 0; k < 4; ++k)
+    {
+      counters.EstimateSquares += static_cast<double>(estimate[k]) * estimate[k];
+      counters.EstimateMaximum =
+        std::max(counters.EstimateMaximum, static_cast<double>(estimate[k]));
+      if (error)
+      {
+        error[k] = estimate[k];
+      }
+    }
+  }
+
+  void AddFragment(
+    int tile, std::size_t pixel, const RayInterval& interval, const Accumulator& result)
   {
     Fragment fragment{ interval.T0, interval.T1, { 0, 0, 0, 0 } };
-    if (this->Settings.Blend == BlendMode::Composite)
+    if (this->Settings.Blend == vtkCurvilinearRayCaster::COMPOSITE_BLEND)
     {
       if (!(result.Alpha > 0.0))
       {
@@ -303,46 +347,49 @@ FrameCounters RenderFrame(const std::vector<const BlockTracer*>& blocks,
 void CompositeFragments(const std::vector<const FragmentImage*>& parts, int pixels,
   const TransferFunction& transfer, BlendMode blend, float* image)
 {
-  vtkSMPTools::For(0, pixels, [&](vtkIdType first, vtkIdType last) {
-    std::vector<const Fragment*> sorted;
-    for (vtkIdType p = first; p < last; ++p)
+  vtkSMPTools::For(0, pixels,
+    [&](vtkIdType first, vtkIdType last)
     {
-      sorted.clear();
-      for (const FragmentImage* part : parts)
+      std::vector<const Fragment*> sorted;
+      for (vtkIdType p = first; p < last; ++p)
       {
-        for (long long f = part->Offsets[p]; f < part->Offsets[p + 1]; ++f)
+        sorted.clear();
+        for (const FragmentImage* part : parts)
         {
-          sorted.push_back(&part->Fragments[static_cast<std::size_t>(f)]);
-        }
-      }
-      // Stable: equal depths keep the order of the parts.
-      std::stable_sort(sorted.begin(), sorted.end(),
-        [](const Fragment* a, const Fragment* b) { return a->T0 < b->T0; });
-      Accumulator result;
-      result.Reset(blend);
-      for (const Fragment* fragment : sorted)
-      {
-        if (blend == BlendMode::Composite)
-        {
-          const double weight = 1.0 - result.Alpha;
-          for (int k = 0; k < 3; ++k)
+          for (long long f = part->Offsets[p]; f < part->Offsets[p + 1]; ++f)
           {
-            result.Color[k] += weight * fragment->Value[k];
+            sorted.push_back(&part->Fragments[static_cast<std::size_t>(f)]);
           }
-          result.Alpha += weight * fragment->Value[3];
         }
-        else
+        // Stable: equal depths keep the order of the parts.
+        std::stable_sort(sorted.begin(), sorted.end(),
+          [](const Fragment* a, const Fragment* b) { return a->T0 < b->T0; });
+        Accumulator result;
+        result.Reset(blend);
+        for (const Fragment* fragment : sorted)
         {
-          const double value = fragment->Value[0];
-          const bool better = blend == BlendMode::MaximumIntensity ? value > result.Extreme
-                                                                   : value < result.Extreme;
-          result.Extreme = better ? value : result.Extreme;
-          result.HasExtreme = true;
+          if (blend == vtkCurvilinearRayCaster::COMPOSITE_BLEND)
+          {
+            const double weight = 1.0 - result.Alpha;
+            for (int k = 0; k < 3; ++k)
+            {
+              result.Color[k] += weight * fragment->Value[k];
+            }
+            result.Alpha += weight * fragment->Value[3];
+          }
+          else
+          {
+            const double value = fragment->Value[0];
+            const bool better = blend == vtkCurvilinearRayCaster::MAXIMUM_INTENSITY_BLEND
+              ? value > result.Extreme
+              : value < result.Extreme;
+            result.Extreme = better ? value : result.Extreme;
+            result.HasExtreme = true;
+          }
         }
+        result.Finish(transfer, blend, image + 4 * p);
       }
-      result.Finish(transfer, blend, image + 4 * p);
-    }
-  });
+    });
 }
 
 } // namespace vtkCurvilinear

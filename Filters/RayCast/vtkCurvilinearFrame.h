@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkCurvilinearFrame.h
  * @brief  Renders one frame of one or more blocks: tiles in parallel, stretches in order.
@@ -52,8 +54,9 @@ struct FrameSettings
   double NearPlaneDistance = 0.0;
   const float* RayEnd = nullptr; // per pixel, or null
   const TransferFunction* Transfer = nullptr;
-  BlendMode Blend = BlendMode::Composite;
+  BlendMode Blend = vtkCurvilinearRayCaster::COMPOSITE_BLEND;
   const std::atomic<bool>* Abort = nullptr; // set from any thread to stop the frame, or null
+  float* ErrorImage = nullptr;              // per pixel, the estimated error of its RGBA, or null
 };
 
 /// Summed work counters of a frame.
@@ -63,6 +66,8 @@ struct FrameCounters
   long long Rays = 0;
   long long RaysTerminatedEarly = 0;
   long long BoundaryTests = 0;
+  double EstimateSquares = 0.0; // of every pixel's and channel's estimated error
+  double EstimateMaximum = 0.0;
 
   void Add(const FrameCounters& other);
 };

@@ -1,8 +1,10 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Checks a structured grid and builds what the ray caster keeps of it (see the header).
 // No OpenGL here.
 #include "vtkCurvilinearPreparedGrid.h"
 
-#include "vtkCurvilinearRayCaster.h"
+#include "vtkCurvilinearSystem.h"
 
 #include "vtkCellData.h"
 #include "vtkDataObject.h"
@@ -29,9 +31,11 @@ namespace
 template <typename Function>
 void WithGridView(const PreparedGrid& prepared, const Vec3& origin, Function&& f)
 {
-  auto withScalars = [&](auto pointTag) {
+  auto withScalars = [&](auto pointTag)
+  {
     using PointT = decltype(pointTag);
-    auto make = [&](auto scalarTag) {
+    auto make = [&](auto scalarTag)
+    {
       using ScalarT = decltype(scalarTag);
       GridView<PointT, ScalarT> view;
       static_cast<GridIndexSpace&>(view) = prepared.Index;
@@ -86,7 +90,8 @@ template <typename GridT>
 Box InvertedCellBounds(const GridT& grid)
 {
   // The corners x[8] of cell (i, j, k) and their Jacobians.
-  auto cornerJacobians = [&grid](int i, int j, int k, Vec3 x[8], double jacobians[8]) {
+  auto cornerJacobians = [&grid](int i, int j, int k, Vec3 x[8], double jacobians[8])
+  {
     long long ids[8];
     grid.CornerIds(i, j, k, ids);
     for (int c = 0; c < 8; ++c)
@@ -96,8 +101,7 @@ Box InvertedCellBounds(const GridT& grid)
     for (int c = 0; c < 8; ++c)
     {
       // The edges at corner c along +i, +j and +k (corner bits 1, 2, 4).
-      jacobians[c] =
-        Dot(x[c | 1] - x[c & ~1], Cross(x[c | 2] - x[c & ~2], x[c | 4] - x[c & ~4]));
+      jacobians[c] = Dot(x[c | 1] - x[c & ~1], Cross(x[c | 2] - x[c & ~2], x[c | 4] - x[c & ~4]));
     }
   };
   // Per sign: the largest corner Jacobian, and (second pass) how many cells have a corner
@@ -108,32 +112,37 @@ Box InvertedCellBounds(const GridT& grid)
     long long Cells[2] = { 0, 0 };
     Box Bounds[2];
   };
-  auto overCells = [&grid](vtkSMPThreadLocal<Signs>& signs, auto&& visit) {
-    vtkSMPTools::For(0, grid.CellDims[2], [&](vtkIdType first, vtkIdType last) {
-      Signs& local = signs.Local();
-      for (int k = static_cast<int>(first); k < static_cast<int>(last); ++k)
+  auto overCells = [&grid](vtkSMPThreadLocal<Signs>& signs, auto&& visit)
+  {
+    vtkSMPTools::For(0, grid.CellDims[2],
+      [&](vtkIdType first, vtkIdType last)
       {
-        for (int j = 0; j < grid.CellDims[1]; ++j)
+        Signs& local = signs.Local();
+        for (int k = static_cast<int>(first); k < static_cast<int>(last); ++k)
         {
-          for (int i = 0; i < grid.CellDims[0]; ++i)
+          for (int j = 0; j < grid.CellDims[1]; ++j)
           {
-            visit(i, j, k, local);
+            for (int i = 0; i < grid.CellDims[0]; ++i)
+            {
+              visit(i, j, k, local);
+            }
           }
         }
-      }
-    });
+      });
   };
   vtkSMPThreadLocal<Signs> extremes;
-  overCells(extremes, [&](int i, int j, int k, Signs& local) {
-    Vec3 x[8];
-    double jacobians[8];
-    cornerJacobians(i, j, k, x, jacobians);
-    for (double jacobian : jacobians)
+  overCells(extremes,
+    [&](int i, int j, int k, Signs& local)
     {
-      local.Largest[0] = std::max(local.Largest[0], jacobian);
-      local.Largest[1] = std::max(local.Largest[1], -jacobian);
-    }
-  });
+      Vec3 x[8];
+      double jacobians[8];
+      cornerJacobians(i, j, k, x, jacobians);
+      for (double jacobian : jacobians)
+      {
+        local.Largest[0] = std::max(local.Largest[0], jacobian);
+        local.Largest[1] = std::max(local.Largest[1], -jacobian);
+      }
+    });
   Signs all;
   for (const Signs& local : extremes)
   {
@@ -146,32 +155,34 @@ Box InvertedCellBounds(const GridT& grid)
     return Box();
   }
   vtkSMPThreadLocal<Signs> inverted;
-  overCells(inverted, [&](int i, int j, int k, Signs& local) {
-    Vec3 x[8];
-    double jacobians[8];
-    cornerJacobians(i, j, k, x, jacobians);
-    Vec3 lo = x[0], hi = x[0];
-    for (int c = 1; c < 8; ++c)
+  overCells(inverted,
+    [&](int i, int j, int k, Signs& local)
     {
-      for (int a = 0; a < 3; ++a)
+      Vec3 x[8];
+      double jacobians[8];
+      cornerJacobians(i, j, k, x, jacobians);
+      Vec3 lo = x[0], hi = x[0];
+      for (int c = 1; c < 8; ++c)
       {
-        lo[a] = std::min(lo[a], x[c][a]);
-        hi[a] = std::max(hi[a], x[c][a]);
+        for (int a = 0; a < 3; ++a)
+        {
+          lo[a] = std::min(lo[a], x[c][a]);
+          hi[a] = std::max(hi[a], x[c][a]);
+        }
       }
-    }
-    Box bounds;
-    bounds.Set(lo, hi);
-    for (int sign = 0; sign < 2; ++sign)
-    {
-      const double factor = sign ? -1.0 : 1.0;
-      if (std::any_of(jacobians, jacobians + 8,
-            [&](double jacobian) { return factor * jacobian > tolerance; }))
+      Box bounds;
+      bounds.Set(lo, hi);
+      for (int sign = 0; sign < 2; ++sign)
       {
-        ++local.Cells[sign];
-        local.Bounds[sign].Add(bounds);
+        const double factor = sign ? -1.0 : 1.0;
+        if (std::any_of(jacobians, jacobians + 8,
+              [&](double jacobian) { return factor * jacobian > tolerance; }))
+        {
+          ++local.Cells[sign];
+          local.Bounds[sign].Add(bounds);
+        }
       }
-    }
-  });
+    });
   for (const Signs& local : inverted)
   {
     for (int sign = 0; sign < 2; ++sign)
@@ -217,7 +228,8 @@ void MeasureCells(const GridT& grid, double diagonal, double& halfMedianSize, do
       edges.push_back(shortest);
     }
   }
-  auto quantile = [](std::vector<double>& values, double q) {
+  auto quantile = [](std::vector<double>& values, double q)
+  {
     if (values.empty())
     {
       return 0.0;
@@ -236,8 +248,8 @@ void MeasureCells(const GridT& grid, double diagonal, double& halfMedianSize, do
 //------------------------------------------------------------------------------
 bool PreparedGrid::Matches(vtkStructuredGrid* grid, const ArraySelection& selection) const
 {
-  return this->PreparedGeneration != 0 && this->Grid == grid && this->GridTime == grid->GetMTime() &&
-    this->Selection == selection;
+  return this->PreparedGeneration != 0 && this->Grid == grid &&
+    this->GridTime == grid->GetMTime() && this->Selection == selection;
 }
 
 //------------------------------------------------------------------------------
@@ -250,7 +262,8 @@ std::string PreparedGrid::Prepare(
   if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
   {
     return "the grid has " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " x " +
-      std::to_string(dims[2]) + " points; volume rendering needs at least 2 points along each index axis";
+      std::to_string(dims[2]) +
+      " points; volume rendering needs at least 2 points along each index axis";
   }
   this->Index.SetPointDimensions(dims);
   vtkPoints* points = grid->GetPoints();
@@ -263,8 +276,8 @@ std::string PreparedGrid::Prepare(
   // What the structures below will take (README's memory formula: 104 B per brick, a bit
   // per boundary quad and per cell, converted copies of points and values that are
   // neither float nor double), checked before anything is allocated.
-  const long long bricks = static_cast<long long>((dims[0] + 2) / 4) * ((dims[1] + 2) / 4) *
-    ((dims[2] + 2) / 4);
+  const long long bricks =
+    static_cast<long long>((dims[0] + 2) / 4) * ((dims[1] + 2) / 4) * ((dims[2] + 2) / 4);
   long long bytes =
     104 * bricks + this->Index.NumberOfCells() / 8 + this->Index.NumberOfPoints() / 4;
   const bool floatingPoints =
@@ -273,14 +286,14 @@ std::string PreparedGrid::Prepare(
   {
     bytes += 24 * this->Index.NumberOfPoints();
   }
-  const long long limit = vtkCurvilinearRayCaster::GetMemoryLimit();
+  const long long limit = vtkCurvilinearSystem::GetMemoryLimit();
   if (bytes > limit)
   {
     return "the grid of " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " x " +
-      std::to_string(dims[2]) + " points needs " + vtkCurvilinearRayCaster::FormatBytes(bytes) +
+      std::to_string(dims[2]) + " points needs " + vtkCurvilinearSystem::FormatBytes(bytes) +
       " for the ray caster's structures" +
       (floatingPoints ? "" : " (and a double copy of its points)") + ", more than the " +
-      vtkCurvilinearRayCaster::FormatBytes(limit) +
+      vtkCurvilinearSystem::FormatBytes(limit) +
       " this process may still allocate (physical memory, or its address-space limit)";
   }
   this->PointCopy.clear();
@@ -316,14 +329,19 @@ std::string PreparedGrid::Prepare(
       {
         const long long i = n % dims[0], j = (n / dims[0]) % dims[1],
                         k = n / (static_cast<long long>(dims[0]) * dims[1]);
-        return "grid point " + std::to_string(n) + " (i=" + std::to_string(i) + ", j=" +
-          std::to_string(j) + ", k=" + std::to_string(k) + ") has a non-finite coordinate";
+        return "grid point " + std::to_string(n) + " (i=" + std::to_string(i) +
+          ", j=" + std::to_string(j) + ", k=" + std::to_string(k) + ") has a non-finite coordinate";
       }
       lo[a] = std::min(lo[a], x[a]);
       hi[a] = std::max(hi[a], x[a]);
     }
   }
   this->LocalOrigin = Vec3(0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2]));
+  for (int a = 0; a < 3; ++a)
+  {
+    this->PointBounds[2 * a] = lo[a];
+    this->PointBounds[2 * a + 1] = hi[a];
+  }
   this->BoundsDiagonal = std::max(1e-300,
     std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
       (hi[2] - lo[2]) * (hi[2] - lo[2])));
@@ -337,13 +355,15 @@ std::string PreparedGrid::Prepare(
   {
     return ghostError;
   }
-  WithGridView(*this, this->LocalOrigin, [this](const auto& view) {
-    this->Boundary.Build(view);
-    this->BrickSet.BuildGeometry(view);
-    this->BrickSet.BuildRanges(view);
-    MeasureCells(view, this->BoundsDiagonal, this->HalfMedianCellSize, this->ShortEdge);
-    this->InvertedCells = InvertedCellBounds(view);
-  });
+  WithGridView(*this, this->LocalOrigin,
+    [this](const auto& view)
+    {
+      this->Boundary.Build(view);
+      this->BrickSet.BuildGeometry(view);
+      this->BrickSet.BuildRanges(view);
+      MeasureCells(view, this->BoundsDiagonal, this->HalfMedianCellSize, this->ShortEdge);
+      this->InvertedCells = InvertedCellBounds(view);
+    });
   this->Values[0] = HUGE_VAL;
   this->Values[1] = -HUGE_VAL;
   for (long long b = 0; b < this->BrickSet.NumberOfBricks(); ++b)
@@ -371,7 +391,8 @@ std::string PreparedGrid::SelectScalars(vtkStructuredGrid* grid, const ArraySele
     cells ? static_cast<vtkDataSetAttributes*>(grid->GetCellData()) : grid->GetPointData();
   const char* where = cells ? "cell" : "point";
   const std::string& name = selection.Name;
-  vtkDataArray* array = name.empty() ? attributes->GetScalars() : attributes->GetArray(name.c_str());
+  vtkDataArray* array =
+    name.empty() ? attributes->GetScalars() : attributes->GetArray(name.c_str());
   if (!array)
   {
     vtkDataSetAttributes* other =
@@ -425,12 +446,12 @@ std::string PreparedGrid::SelectScalars(vtkStructuredGrid* grid, const ArraySele
   {
     // Integer and other value types: one converted copy of the selected values.
     const long long bytes = 8 * expected;
-    if (bytes > vtkCurvilinearRayCaster::GetMemoryLimit())
+    if (bytes > vtkCurvilinearSystem::GetMemoryLimit())
     {
       return std::string("the ") + where + " array '" + (array->GetName() ? array->GetName() : "") +
         "' is " + array->GetDataTypeAsString() + ", whose double copy needs " +
-        vtkCurvilinearRayCaster::FormatBytes(bytes) + ", more than the " +
-        vtkCurvilinearRayCaster::FormatBytes(vtkCurvilinearRayCaster::GetMemoryLimit()) +
+        vtkCurvilinearSystem::FormatBytes(bytes) + ", more than the " +
+        vtkCurvilinearSystem::FormatBytes(vtkCurvilinearSystem::GetMemoryLimit()) +
         " this process may still allocate";
     }
     this->ScalarCopy.resize(static_cast<std::size_t>(expected));
@@ -460,17 +481,21 @@ std::string PreparedGrid::FindHiddenCells(vtkStructuredGrid* grid)
   this->HiddenCells.clear();
   vtkUnsignedCharArray* cellGhosts = grid->GetCellGhostArray();
   vtkUnsignedCharArray* pointGhosts = grid->GetPointGhostArray();
-  const unsigned char cellMask = vtkDataSetAttributes::HIDDENCELL | vtkDataSetAttributes::DUPLICATECELL;
+  const unsigned char cellMask =
+    vtkDataSetAttributes::HIDDENCELL | vtkDataSetAttributes::DUPLICATECELL;
   const unsigned char pointMask = vtkDataSetAttributes::HIDDENPOINT;
   const long long cells = this->Index.NumberOfCells();
-  for (auto ghosts : { std::make_pair(cellGhosts, cells), std::make_pair(pointGhosts, this->Index.NumberOfPoints()) })
+  for (auto ghosts : { std::make_pair(cellGhosts, cells),
+         std::make_pair(pointGhosts, this->Index.NumberOfPoints()) })
   {
-    if (ghosts.first && (ghosts.first->GetNumberOfTuples() != ghosts.second || ghosts.first->GetNumberOfComponents() != 1))
+    if (ghosts.first &&
+      (ghosts.first->GetNumberOfTuples() != ghosts.second ||
+        ghosts.first->GetNumberOfComponents() != 1))
     {
       return std::string("the ") + (ghosts.first == cellGhosts ? "cell" : "point") + " array '" +
-        vtkDataSetAttributes::GhostArrayName() + "' has " + std::to_string(ghosts.first->GetNumberOfValues()) +
-        " values but the grid has " + std::to_string(ghosts.second) + " " +
-        (ghosts.first == cellGhosts ? "cells" : "points");
+        vtkDataSetAttributes::GhostArrayName() + "' has " +
+        std::to_string(ghosts.first->GetNumberOfValues()) + " values but the grid has " +
+        std::to_string(ghosts.second) + " " + (ghosts.first == cellGhosts ? "cells" : "points");
     }
   }
   if (!cellGhosts && !pointGhosts)
@@ -507,7 +532,8 @@ std::string PreparedGrid::FindHiddenCells(vtkStructuredGrid* grid)
 }
 
 //------------------------------------------------------------------------------
-void PreparedGrid::UpdateVisibility(const TransferFunction& transfer, unsigned long long transferGeneration)
+void PreparedGrid::UpdateVisibility(
+  const TransferFunction& transfer, unsigned long long transferGeneration)
 {
   if (this->VisibilityGeneration[0] == this->PreparedGeneration &&
     this->VisibilityGeneration[1] == transferGeneration)
@@ -515,12 +541,15 @@ void PreparedGrid::UpdateVisibility(const TransferFunction& transfer, unsigned l
     return;
   }
   this->VisibleBricks.clear();
-  for (long long b = 0; b < this->BrickSet.NumberOfBricks(); ++b)
+  const long long bricks = this->BrickSet.NumberOfBricks();
+  this->VisibleBrickBits.assign(static_cast<std::size_t>((bricks + 63) / 64), 0);
+  for (long long b = 0; b < bricks; ++b)
   {
     const float lo = this->BrickSet.RangeMin(b), hi = this->BrickSet.RangeMax(b);
     if (lo <= hi && transfer.Opacity.Maximum(lo, hi) > 0.0)
     {
       this->VisibleBricks.push_back(b);
+      this->VisibleBrickBits[static_cast<std::size_t>(b >> 6)] |= std::uint64_t(1) << (b & 63);
     }
   }
   this->VisibilityGeneration[0] = this->PreparedGeneration;
@@ -533,13 +562,16 @@ std::unique_ptr<BlockTracer> PreparedGrid::NewTracer(BlockFrame frame, bool skip
   frame.Boundary = &this->Boundary;
   frame.BrickSet = &this->BrickSet;
   frame.VisibleBricks = skipEmptySpace ? &this->VisibleBricks : nullptr;
+  frame.VisibleBrickBits = skipEmptySpace ? &this->VisibleBrickBits : nullptr;
   frame.DepthTolerance = 1e-9 * this->BoundsDiagonal;
   frame.InvertedCells = this->InvertedCells;
   std::unique_ptr<BlockTracer> tracer;
-  WithGridView(*this, this->LocalOrigin, [&](const auto& view) {
-    using GridT = std::decay_t<decltype(view)>;
-    tracer.reset(new TypedBlockTracer<GridT>(view, frame));
-  });
+  WithGridView(*this, this->LocalOrigin,
+    [&](const auto& view)
+    {
+      using GridT = std::decay_t<decltype(view)>;
+      tracer.reset(new TypedBlockTracer<GridT>(view, frame));
+    });
   return tracer;
 }
 
@@ -547,7 +579,9 @@ std::unique_ptr<BlockTracer> PreparedGrid::NewTracer(BlockFrame frame, bool skip
 std::size_t PreparedGrid::MemorySize() const
 {
   return this->Boundary.MemorySize() + this->BrickSet.MemorySize() +
-    this->HiddenCells.size() * sizeof(std::uint64_t) + this->VisibleBricks.size() * sizeof(long long) +
+    this->HiddenCells.size() * sizeof(std::uint64_t) +
+    this->VisibleBricks.size() * sizeof(long long) +
+    this->VisibleBrickBits.size() * sizeof(std::uint64_t) +
     this->PointCopy.size() * sizeof(double) + this->ScalarCopy.size() * sizeof(double);
 }
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkCurvilinearPreparedGrid.h
  * @brief  One structured grid made ready for ray casting, and kept between frames.
@@ -29,7 +31,7 @@ namespace vtkCurvilinear
 /// Which array of a grid is rendered.
 struct ArraySelection
 {
-  std::string Name; // empty: the active scalars
+  std::string Name;         // empty: the active scalars
   int FieldAssociation = 0; // vtkDataObject::FIELD_ASSOCIATION_POINTS or _CELLS
   int Component = 0;        // -1: magnitude
 
@@ -47,7 +49,8 @@ public:
   bool Matches(vtkStructuredGrid* grid, const ArraySelection& selection) const;
 
   /// Checks and prepares grid; returns an error message, or an empty string on success.
-  std::string Prepare(vtkStructuredGrid* grid, const ArraySelection& selection, unsigned long long generation);
+  std::string Prepare(
+    vtkStructuredGrid* grid, const ArraySelection& selection, unsigned long long generation);
 
   /// Recomputes which bricks the opacity function can make visible, if it changed.
   void UpdateVisibility(const TransferFunction& transfer, unsigned long long transferGeneration);
@@ -58,6 +61,8 @@ public:
   unsigned long long Generation() const { return this->PreparedGeneration; }
   const Vec3& Origin() const { return this->LocalOrigin; }
   double Diagonal() const { return this->BoundsDiagonal; }
+  /// The bounds of the grid's points (xmin, xmax, ymin, ...), in world coordinates.
+  const double* Bounds() const { return this->PointBounds; }
   double AutomaticStep() const { return this->HalfMedianCellSize; }
   /// 5th percentile of the cells' shortest edges, for the report's small fixed step.
   double SmallestEdge() const { return this->ShortEdge; }
@@ -86,15 +91,17 @@ private:
   unsigned long long PreparedGeneration = 0;
   Vec3 LocalOrigin;
   double BoundsDiagonal = 1.0;
+  double PointBounds[6] = { 0, 0, 0, 0, 0, 0 };
   double HalfMedianCellSize = 1.0;
   double ShortEdge = 1.0;
   double Values[2] = { 0.0, 0.0 };
-  Box InvertedCells; // empty unless cells fold (see BlockFrame::InvertedCells)
+  Box InvertedCells;              // empty unless cells fold (see BlockFrame::InvertedCells)
   std::vector<double> PointCopy;  // only for point types other than float/double
   std::vector<double> ScalarCopy; // only for scalar types other than float/double
   BoundarySurface Boundary;
   Bricks BrickSet;
   std::vector<long long> VisibleBricks;
+  std::vector<std::uint64_t> VisibleBrickBits;           // one bit per brick, of VisibleBricks
   unsigned long long VisibilityGeneration[2] = { 0, 0 }; // grid, transfer function
 };
 

@@ -1,9 +1,13 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The rendering core's public face: inputs, caching between frames, camera and lights,
 // and the frame's orchestration. No OpenGL here: this must build and run without a display.
 #include "vtkCurvilinearRayCaster.h"
 
 #include "vtkCurvilinearFrame.h"
+#include "vtkCurvilinearPreintegration.h"
 #include "vtkCurvilinearPreparedGrid.h"
+#include "vtkCurvilinearSystem.h"
 
 #include "vtkCamera.h"
 #include "vtkCommand.h"
@@ -17,7 +21,6 @@
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStructuredGrid.h"
 #include "vtkTimerLog.h"
@@ -25,16 +28,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <new>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <sys/resource.h>
-#include <unistd.h>
 
 using namespace vtkCurvilinear;
 
@@ -78,12 +75,13 @@ std::string CollectGrids(vtkDataObject* input, std::vector<vtkStructuredGrid*>& 
 }
 
 /// The camera in a block's local coordinates; false if it does not define a view.
-bool MakeCamera(vtkCamera* camera, const Vec3& origin, int width, int height, double aspect,
-  RayCamera& out)
+bool MakeCamera(
+  vtkCamera* camera, const Vec3& origin, int width, int height, double aspect, RayCamera& out)
 {
   auto local = [&origin](const double* x) { return Vec3(x[0], x[1], x[2]) - origin; };
   const double* up = camera->GetViewUp();
-  out.SetFrame(local(camera->GetPosition()), local(camera->GetFocalPoint()), Vec3(up[0], up[1], up[2]));
+  out.SetFrame(
+    local(camera->GetPosition()), local(camera->GetFocalPoint()), Vec3(up[0], up[1], up[2]));
   out.Parallel = camera->GetParallelProjection() != 0;
   out.ParallelScale = camera->GetParallelScale();
   out.Width = width;
@@ -132,7 +130,8 @@ Shading MakeShading(vtkVolumeProperty* property, vtkLightCollection* lights, vtk
       // A headlight follows the camera whether or not a renderer has updated it.
       const bool head = light->LightTypeIsHeadlight();
       const Vec3 position = head ? local.Position : toLocal(light->GetTransformedPosition());
-      const Vec3 focal = head ? toLocal(camera->GetFocalPoint()) : toLocal(light->GetTransformedFocalPoint());
+      const Vec3 focal =
+        head ? toLocal(camera->GetFocalPoint()) : toLocal(light->GetTransformedFocalPoint());
       l.Positional = light->GetPositional() != 0;
       l.Position = position;
       l.ToLight = Normalized(position - focal);
@@ -180,19 +179,39 @@ struct vtkCurvilinearRayCaster::Internals
   vtkSmartPointer<vtkLightCollection> Lights;
   vtkSmartPointer<vtkFloatArray> RayEnd;
   vtkNew<vtkFloatArray> Image;
+  vtkNew<vtkFloatArray> ErrorEstimate;
   vtkNew<vtkIdTypeArray> FragmentOffsets;
   vtkNew<vtkDoubleArray> Fragments;
 
   std::vector<std::unique_ptr<PreparedGrid>> Blocks;
   unsigned long long Generations = 0;
   double EffectiveStep = 0.0;
+  double EffectiveThreshold = 0.0;
 
   TransferFunction Transfer;
+  Preintegration Table; // of Transfer, for the property's unit distance
   vtkVolumeProperty* TransferProperty = nullptr;
   vtkMTimeType TransferTime = 0;
 
   /// Everything the last frame depends on; equal keys mean the frame can be reused.
   std::vector<unsigned long long> FrameKey;
+
+  /// The frame's inputs and sizes, and the input's grids; an error message, or empty.
+  std::string CheckInputs(
+    const vtkCurvilinearRayCaster& caster, std::vector<vtkStructuredGrid*>& grids) const;
+  /// Blocks for grids, reusing those prepared for the same grid and array.
+  std::string PrepareBlocks(
+    const std::vector<vtkStructuredGrid*>& grids, const ArraySelection& selection);
+  /// Brick visibility for the current transfer functions; the blocks' value range.
+  void UpdateVisibility(double valueRange[2], long long& accelerationBytes);
+  std::vector<unsigned long long> MakeFrameKey(vtkCurvilinearRayCaster& caster) const;
+  /// The frame's camera and settings, and one tracer per block.
+  std::string MakeTracers(const vtkCurvilinearRayCaster& caster, const double valueRange[2],
+    FrameSettings& settings, std::vector<std::unique_ptr<BlockTracer>>& tracers);
+  /// Bins, allocates the image and renders it; completed is false when it was aborted.
+  std::string CastRays(vtkCurvilinearRayCaster& caster, const FrameSettings& settings,
+    const std::vector<std::unique_ptr<BlockTracer>>& tracers, FrameCounters& counters,
+    bool& completed);
 };
 
 vtkStandardNewMacro(vtkCurvilinearRayCaster);
@@ -204,6 +223,8 @@ vtkCurvilinearRayCaster::vtkCurvilinearRayCaster()
 {
   this->Internal->Image->SetNumberOfComponents(4);
   this->Internal->Image->SetName("RGBA");
+  this->Internal->ErrorEstimate->SetNumberOfComponents(4);
+  this->Internal->ErrorEstimate->SetName("ErrorEstimate");
 }
 
 //------------------------------------------------------------------------------
@@ -274,6 +295,10 @@ vtkFloatArray* vtkCurvilinearRayCaster::GetImage()
 {
   return this->Internal->Image;
 }
+vtkFloatArray* vtkCurvilinearRayCaster::GetErrorEstimate()
+{
+  return this->Internal->ErrorEstimate;
+}
 vtkIdTypeArray* vtkCurvilinearRayCaster::GetFragmentOffsets()
 {
   return this->Internal->FragmentOffsets;
@@ -303,71 +328,9 @@ double vtkCurvilinearRayCaster::GetEffectiveSampleDistance() const
 }
 
 //------------------------------------------------------------------------------
-std::string vtkCurvilinearRayCaster::UseThreadedBackend()
+double vtkCurvilinearRayCaster::GetEffectiveTerminationThreshold() const
 {
-  const std::string current = vtkSMPTools::GetBackend() ? vtkSMPTools::GetBackend() : "";
-  if (current == "Sequential" && !std::getenv("VTK_SMP_BACKEND_IN_USE"))
-  {
-    for (const char* backend : { "STDThread", "TBB", "OpenMP" })
-    {
-      if (vtkSMPTools::SetBackend(backend))
-      {
-        break;
-      }
-    }
-  }
-  return vtkSMPTools::GetBackend() ? vtkSMPTools::GetBackend() : "";
-}
-
-//------------------------------------------------------------------------------
-long long vtkCurvilinearRayCaster::GetMemoryLimit()
-{
-  long long limit = -1;
-  const long long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGESIZE);
-  if (pages > 0 && pageSize > 0)
-  {
-    limit = pages * pageSize;
-  }
-  // Under a limit, what the process already uses is not available any more.
-  for (const auto& resource :
-    { std::make_pair(RLIMIT_AS, "VmSize:"), std::make_pair(RLIMIT_DATA, "VmData:") })
-  {
-    rlimit current;
-    if (getrlimit(resource.first, &current) == 0 && current.rlim_cur != RLIM_INFINITY)
-    {
-      long long used = 0;
-      std::ifstream status("/proc/self/status");
-      std::string key;
-      long long kib = 0;
-      while (status >> key)
-      {
-        if (key == resource.second && status >> kib)
-        {
-          used = 1024 * kib;
-          break;
-        }
-      }
-      const long long bytes = std::max(0LL, static_cast<long long>(current.rlim_cur) - used);
-      limit = limit < 0 ? bytes : std::min(limit, bytes);
-    }
-  }
-  return limit < 0 ? (1LL << 62) : limit;
-}
-
-//------------------------------------------------------------------------------
-std::string vtkCurvilinearRayCaster::FormatBytes(long long bytes)
-{
-  char text[64];
-  const double mib = bytes / 1048576.0;
-  if (mib >= 10240.0)
-  {
-    std::snprintf(text, sizeof(text), "%.1f GiB", mib / 1024.0);
-  }
-  else
-  {
-    std::snprintf(text, sizeof(text), "%.1f MiB", mib);
-  }
-  return text;
+  return this->Internal->EffectiveThreshold;
 }
 
 //------------------------------------------------------------------------------
@@ -386,8 +349,273 @@ bool vtkCurvilinearRayCaster::Render()
     return this->Fail("out of memory while preparing the grid or rendering the image of " +
       std::to_string(this->ImageSize[0]) + " x " + std::to_string(this->ImageSize[1]) +
       " pixels (an allocation failed; this process may still allocate " +
-      FormatBytes(GetMemoryLimit()) + ")");
+      vtkCurvilinearSystem::FormatBytes(vtkCurvilinearSystem::GetMemoryLimit()) + ")");
   }
+}
+
+//------------------------------------------------------------------------------
+std::string vtkCurvilinearRayCaster::Internals::CheckInputs(
+  const vtkCurvilinearRayCaster& caster, std::vector<vtkStructuredGrid*>& grids) const
+{
+  if (!this->Input)
+  {
+    return "no input grid";
+  }
+  if (!this->Property)
+  {
+    return "no volume property (transfer functions)";
+  }
+  if (!this->Camera)
+  {
+    return "no camera";
+  }
+  const int width = caster.ImageSize[0], height = caster.ImageSize[1];
+  if (width < 1 || height < 1 || width > MaximumImageSide || height > MaximumImageSide)
+  {
+    return "image size " + std::to_string(width) + " x " + std::to_string(height) +
+      " is out of range (1 to " + std::to_string(MaximumImageSide) + " pixels per side)";
+  }
+  const long long pixels = static_cast<long long>(width) * height;
+  // The RGBA float image (and, for fragment output, its per-pixel offsets).
+  const long long imageBytes = pixels * (16 + (caster.FragmentOutput ? 8 : 0));
+  const long long limit = vtkCurvilinearSystem::GetMemoryLimit();
+  if (imageBytes > limit)
+  {
+    return "an image of " + std::to_string(width) + " x " + std::to_string(height) +
+      " pixels needs " + vtkCurvilinearSystem::FormatBytes(imageBytes) + ", more than the " +
+      vtkCurvilinearSystem::FormatBytes(limit) +
+      " this process may still allocate (physical memory, or its address-space limit)";
+  }
+  if (this->RayEnd && this->RayEnd->GetNumberOfValues() != pixels)
+  {
+    return "ray end distances have " + std::to_string(this->RayEnd->GetNumberOfValues()) +
+      " values for an image of " + std::to_string(pixels) + " pixels";
+  }
+  const double unitDistance = this->Property->GetScalarOpacityUnitDistance(0);
+  if (!(unitDistance > 0.0) || !std::isfinite(unitDistance))
+  {
+    return "the scalar opacity unit distance must be positive (got " +
+      std::to_string(unitDistance) + ")";
+  }
+  return CollectGrids(this->Input, grids);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkCurvilinearRayCaster::Internals::PrepareBlocks(
+  const std::vector<vtkStructuredGrid*>& grids, const ArraySelection& selection)
+{
+  std::vector<std::unique_ptr<PreparedGrid>> blocks(grids.size());
+  for (std::size_t b = 0; b < grids.size(); ++b)
+  {
+    for (auto& old : this->Blocks)
+    {
+      if (old && old->Matches(grids[b], selection))
+      {
+        blocks[b] = std::move(old);
+        break;
+      }
+    }
+    if (!blocks[b])
+    {
+      blocks[b].reset(new PreparedGrid);
+      const std::string error = blocks[b]->Prepare(grids[b], selection, ++this->Generations);
+      if (!error.empty())
+      {
+        this->Blocks.clear();
+        return grids.size() > 1 ? "block " + std::to_string(b) + ": " + error : error;
+      }
+    }
+  }
+  this->Blocks = std::move(blocks);
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+void vtkCurvilinearRayCaster::Internals::UpdateVisibility(
+  double valueRange[2], long long& accelerationBytes)
+{
+  valueRange[0] = HUGE_VAL;
+  valueRange[1] = -HUGE_VAL;
+  accelerationBytes = 0;
+  for (const auto& block : this->Blocks)
+  {
+    block->UpdateVisibility(this->Transfer, this->TransferTime);
+    valueRange[0] = std::min(valueRange[0], block->ValueRange()[0]);
+    valueRange[1] = std::max(valueRange[1], block->ValueRange()[1]);
+    accelerationBytes += static_cast<long long>(block->MemorySize());
+  }
+}
+
+//------------------------------------------------------------------------------
+std::vector<unsigned long long> vtkCurvilinearRayCaster::Internals::MakeFrameKey(
+  vtkCurvilinearRayCaster& caster) const
+{
+  std::vector<unsigned long long> key = { this->TransferTime, this->Camera->GetMTime(),
+    caster.GetMTime(), this->RayEnd ? this->RayEnd->GetMTime() : 0 };
+  for (const auto& block : this->Blocks)
+  {
+    key.push_back(block->Generation());
+  }
+  if (this->Lights)
+  {
+    key.push_back(this->Lights->GetMTime());
+    this->Lights->InitTraversal();
+    while (vtkLight* light = this->Lights->GetNextItem())
+    {
+      key.push_back(light->GetMTime());
+    }
+  }
+  return key;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkCurvilinearRayCaster::Internals::MakeTracers(const vtkCurvilinearRayCaster& caster,
+  const double valueRange[2], FrameSettings& settings,
+  std::vector<std::unique_ptr<BlockTracer>>& tracers)
+{
+  // Each block sees the camera and the lights in its own local coordinates.
+  const int width = caster.ImageSize[0], height = caster.ImageSize[1];
+  const double aspect =
+    caster.ViewportAspect > 0.0 ? caster.ViewportAspect : static_cast<double>(width) / height;
+  if (!MakeCamera(this->Camera, Vec3(), width, height, aspect, settings.Camera))
+  {
+    return "the camera does not define a view (position and focal point coincide, view up "
+           "parallel to the view direction, or a view angle or parallel scale out of range)";
+  }
+  settings.NearPlaneDistance = caster.NearPlaneDistance;
+  settings.RayEnd = this->RayEnd ? this->RayEnd->GetPointer(0) : nullptr;
+  settings.Transfer = &this->Transfer;
+  settings.Blend = static_cast<vtkCurvilinear::BlendMode>(caster.BlendMode);
+  settings.Abort = &caster.AbortRender;
+  const bool composite = caster.BlendMode == COMPOSITE_BLEND;
+  const double valueScale = std::max(valueRange[1] - valueRange[0],
+    1e-12 * std::max(std::fabs(valueRange[0]), std::fabs(valueRange[1])));
+  vtkVolumeProperty* property = this->Property;
+  const bool shade = property->GetShade(0) && composite;
+  const bool walk = caster.LocatorStrategy == CELL_WALK;
+  // The cell walk's frame: relative to the camera, the same for every block.
+  const double* eye = this->Camera->GetPosition();
+  const Vec3 frameOrigin(eye[0], eye[1], eye[2]);
+  RayCamera frameCamera;
+  MakeCamera(this->Camera, frameOrigin, width, height, aspect, frameCamera);
+  const Shading frameLighting =
+    MakeShading(property, this->Lights, this->Camera, frameCamera, frameOrigin, shade);
+  const double tolerance = caster.Tolerance / 255.0;
+  double referenceLength = caster.ReferenceLength;
+  if (!(referenceLength > 0.0))
+  {
+    double bounds[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
+    for (const auto& block : this->Blocks)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        bounds[2 * a] = std::min(bounds[2 * a], block->Bounds()[2 * a]);
+        bounds[2 * a + 1] = std::max(bounds[2 * a + 1], block->Bounds()[2 * a + 1]);
+      }
+    }
+    referenceLength = std::sqrt(vtkMath::Distance2BetweenPoints(
+      Vec3(bounds[0], bounds[2], bounds[4]).Data, Vec3(bounds[1], bounds[3], bounds[5]).Data));
+  }
+  this->EffectiveThreshold = caster.EarlyTerminationThreshold >= 0.0
+    ? caster.EarlyTerminationThreshold
+    : 1.0 - 0.25 * tolerance;
+  this->EffectiveStep = HUGE_VAL;
+  for (const auto& block : this->Blocks)
+  {
+    BlockFrame frame;
+    MakeCamera(this->Camera, block->Origin(), width, height, aspect, frame.Camera);
+    frame.Lighting =
+      MakeShading(property, this->Lights, this->Camera, frame.Camera, block->Origin(), shade);
+    frame.FrameOrigin = frameOrigin;
+    frame.FrameCamera = frameCamera;
+    frame.FrameLighting = frameLighting;
+    frame.Integration.Table = &this->Table;
+    frame.Integration.Tolerance = tolerance;
+    frame.Integration.ReferenceLength = std::max(referenceLength, 1e-300);
+    frame.Integration.MaximumStep = caster.SampleDistance > 0.0 ? caster.SampleDistance : HUGE_VAL;
+    frame.Integration.StopTransmittance = 1.0 - this->EffectiveThreshold;
+    double step = caster.SampleDistance > 0.0 ? caster.SampleDistance : block->AutomaticStep();
+    if (caster.LocatorStrategy == NEAREST_POINT_FIXED_STEP)
+    {
+      // Range 1 finds the nearest point only if it moves by at most one index per step.
+      step = std::min(step, 0.5 * block->SmallestEdge());
+    }
+    // A step absurdly small for the grid would never finish: refuse it by name.
+    constexpr double MostSamplesAcross = 1e6;
+    if (!(step * MostSamplesAcross >= block->Diagonal()))
+    {
+      return "sample distance " + std::to_string(step) +
+        " is too small for this grid: more than a million samples across its diagonal of " +
+        std::to_string(block->Diagonal()) + " (the smallest accepted is " +
+        std::to_string(block->Diagonal() / MostSamplesAcross) + ")";
+    }
+    this->EffectiveStep =
+      std::min(this->EffectiveStep, walk ? frame.Integration.MaximumStep : step);
+    frame.Settings.Step = step;
+    frame.Settings.UnitDistance = property->GetScalarOpacityUnitDistance(0);
+    frame.Settings.TerminationThreshold = this->EffectiveThreshold;
+    frame.Settings.Abort = &caster.AbortRender;
+    frame.Settings.Blend = settings.Blend;
+    frame.Settings.GradientScale = 1e-9 * std::max(valueScale, 1e-300) / block->Diagonal();
+    frame.Integration.GradientScale = frame.Settings.GradientScale;
+    frame.Integration.NormalCosine =
+      std::cos(std::min(0.3, 0.5 / std::sqrt(property->GetSpecularPower(0) + 1.0)));
+    frame.Strategy = static_cast<vtkCurvilinear::LocatorStrategy>(caster.LocatorStrategy);
+    tracers.push_back(block->NewTracer(frame, caster.EmptySpaceSkipping && composite));
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+std::string vtkCurvilinearRayCaster::Internals::CastRays(vtkCurvilinearRayCaster& caster,
+  const FrameSettings& settings, const std::vector<std::unique_ptr<BlockTracer>>& tracers,
+  FrameCounters& counters, bool& completed)
+{
+  completed = false;
+  std::vector<const BlockTracer*> active;
+  for (const auto& tracer : tracers)
+  {
+    tracer->Bin();
+    active.push_back(tracer.get());
+  }
+  const long long pixels = static_cast<long long>(caster.ImageSize[0]) * caster.ImageSize[1];
+  this->Image->SetNumberOfTuples(pixels);
+  if (this->Image->GetNumberOfTuples() != pixels)
+  {
+    return "cannot allocate the image of " + std::to_string(caster.ImageSize[0]) + " x " +
+      std::to_string(caster.ImageSize[1]) + " pixels (" +
+      vtkCurvilinearSystem::FormatBytes(16 * pixels) + ")";
+  }
+  FrameSettings frameSettings = settings;
+  if (caster.ErrorEstimateOutput && !caster.FragmentOutput)
+  {
+    this->ErrorEstimate->SetNumberOfTuples(pixels);
+    frameSettings.ErrorImage = this->ErrorEstimate->GetPointer(0);
+  }
+  FragmentImage fragments;
+  auto progress = [&caster](double fraction)
+  {
+    caster.InvokeEvent(vtkCommand::ProgressEvent, &fraction);
+    return !caster.AbortRender;
+  };
+  counters = RenderFrame(active, frameSettings, this->Image->GetPointer(0),
+    caster.FragmentOutput ? &fragments : nullptr, progress, completed);
+  if (!completed)
+  {
+    return std::string();
+  }
+  if (caster.FragmentOutput)
+  {
+    CopyFragments(fragments, this->FragmentOffsets, this->Fragments);
+    this->FragmentOffsets->Modified();
+    this->Fragments->Modified();
+  }
+  this->Image->Modified();
+  if (frameSettings.ErrorImage)
+  {
+    this->ErrorEstimate->Modified();
+  }
+  return std::string();
 }
 
 //------------------------------------------------------------------------------
@@ -400,111 +628,30 @@ bool vtkCurvilinearRayCaster::RenderChecked()
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
 
-  if (!in.Input)
-  {
-    return this->Fail("no input grid");
-  }
-  if (!in.Property)
-  {
-    return this->Fail("no volume property (transfer functions)");
-  }
-  if (!in.Camera)
-  {
-    return this->Fail("no camera");
-  }
-  const int width = this->ImageSize[0], height = this->ImageSize[1];
-  if (width < 1 || height < 1 || width > MaximumImageSide || height > MaximumImageSide)
-  {
-    return this->Fail("image size " + std::to_string(width) + " x " + std::to_string(height) +
-      " is out of range (1 to " + std::to_string(MaximumImageSide) + " pixels per side)");
-  }
-  const long long pixels = static_cast<long long>(width) * height;
-  // The RGBA float image (and, for fragment output, its per-pixel offsets).
-  const long long imageBytes = pixels * (16 + (this->FragmentOutput ? 8 : 0));
-  if (imageBytes > GetMemoryLimit())
-  {
-    return this->Fail("an image of " + std::to_string(width) + " x " + std::to_string(height) +
-      " pixels needs " + FormatBytes(imageBytes) + ", more than the " +
-      FormatBytes(GetMemoryLimit()) +
-      " this process may still allocate (physical memory, or its address-space limit)");
-  }
-  if (in.RayEnd && in.RayEnd->GetNumberOfValues() != pixels)
-  {
-    return this->Fail("ray end distances have " + std::to_string(in.RayEnd->GetNumberOfValues()) +
-      " values for an image of " + std::to_string(pixels) + " pixels");
-  }
+  // Grids and arrays are prepared again only when they changed.
   std::vector<vtkStructuredGrid*> grids;
-  const std::string inputError = CollectGrids(in.Input, grids);
-  if (!inputError.empty())
+  std::string error = in.CheckInputs(*this, grids);
+  if (error.empty())
   {
-    return this->Fail(inputError);
+    error = in.PrepareBlocks(
+      grids, ArraySelection{ this->ArrayName, this->ArrayAssociation, this->ArrayComponent });
   }
-
-  // Grids and arrays: prepared again only when they changed.
-  const ArraySelection selection{ this->ArrayName, this->ArrayAssociation, this->ArrayComponent };
-  std::vector<std::unique_ptr<PreparedGrid>> blocks(grids.size());
-  for (std::size_t b = 0; b < grids.size(); ++b)
+  if (!error.empty())
   {
-    for (auto& old : in.Blocks)
-    {
-      if (old && old->Matches(grids[b], selection))
-      {
-        blocks[b] = std::move(old);
-        break;
-      }
-    }
-    if (!blocks[b])
-    {
-      blocks[b].reset(new PreparedGrid);
-      const std::string error = blocks[b]->Prepare(grids[b], selection, ++in.Generations);
-      if (!error.empty())
-      {
-        in.Blocks.clear();
-        return this->Fail(grids.size() > 1 ? "block " + std::to_string(b) + ": " + error : error);
-      }
-    }
+    return this->Fail(error);
   }
-  in.Blocks = std::move(blocks);
-
   if (!this->UpdateTransferFunctions())
   {
     return false;
   }
-  vtkVolumeProperty* property = in.Property;
-  const double unitDistance = property->GetScalarOpacityUnitDistance(0);
-  if (!(unitDistance > 0.0) || !std::isfinite(unitDistance))
-  {
-    return this->Fail("the scalar opacity unit distance must be positive (got " +
-      std::to_string(unitDistance) + ")");
-  }
-  double valueRange[2] = { HUGE_VAL, -HUGE_VAL };
-  for (const auto& block : in.Blocks)
-  {
-    block->UpdateVisibility(in.Transfer, in.TransferTime);
-    valueRange[0] = std::min(valueRange[0], block->ValueRange()[0]);
-    valueRange[1] = std::max(valueRange[1], block->ValueRange()[1]);
-    stats.AccelerationBytes += static_cast<long long>(block->MemorySize());
-  }
+  double valueRange[2];
+  in.UpdateVisibility(valueRange, stats.AccelerationBytes);
   stats.Blocks = static_cast<int>(in.Blocks.size());
   timer->StopTimer();
   stats.PrepareSeconds = timer->GetElapsedTime();
 
   // An unchanged frame keeps the previous image (or fragments).
-  std::vector<unsigned long long> key = { in.TransferTime, in.Camera->GetMTime(), this->GetMTime(),
-    in.RayEnd ? in.RayEnd->GetMTime() : 0 };
-  for (const auto& block : in.Blocks)
-  {
-    key.push_back(block->Generation());
-  }
-  if (in.Lights)
-  {
-    key.push_back(in.Lights->GetMTime());
-    in.Lights->InitTraversal();
-    while (vtkLight* light = in.Lights->GetNextItem())
-    {
-      key.push_back(light->GetMTime());
-    }
-  }
+  std::vector<unsigned long long> key = in.MakeFrameKey(*this);
   if (key == in.FrameKey)
   {
     stats.Cached = true;
@@ -513,79 +660,21 @@ bool vtkCurvilinearRayCaster::RenderChecked()
   }
   in.FrameKey.clear();
 
-  // Each block sees the camera and the lights in its own local coordinates.
-  vtkCamera* camera = in.Camera;
-  const double aspect = this->ViewportAspect > 0.0 ? this->ViewportAspect : static_cast<double>(width) / height;
   FrameSettings settings;
-  if (!MakeCamera(camera, Vec3(), width, height, aspect, settings.Camera))
-  {
-    return this->Fail("the camera does not define a view (position and focal point coincide, "
-                      "view up parallel to the view direction, or a view angle or parallel "
-                      "scale out of range)");
-  }
-  settings.NearPlaneDistance = this->NearPlaneDistance;
-  settings.RayEnd = in.RayEnd ? in.RayEnd->GetPointer(0) : nullptr;
-  settings.Transfer = &in.Transfer;
-  settings.Blend = static_cast<vtkCurvilinear::BlendMode>(this->BlendMode);
-  settings.Abort = &this->AbortRender;
-  const bool composite = this->BlendMode == COMPOSITE_BLEND;
-  const double valueScale = std::max(valueRange[1] - valueRange[0],
-    1e-12 * std::max(std::fabs(valueRange[0]), std::fabs(valueRange[1])));
   std::vector<std::unique_ptr<BlockTracer>> tracers;
-  std::vector<const BlockTracer*> active;
-  in.EffectiveStep = HUGE_VAL;
-  for (const auto& block : in.Blocks)
+  error = in.MakeTracers(*this, valueRange, settings, tracers);
+  if (!error.empty())
   {
-    BlockFrame frame;
-    MakeCamera(camera, block->Origin(), width, height, aspect, frame.Camera);
-    frame.Lighting = MakeShading(property, in.Lights, camera, frame.Camera, block->Origin(),
-      property->GetShade(0) && composite);
-    double step = this->SampleDistance > 0.0 ? this->SampleDistance : block->AutomaticStep();
-    if (this->LocatorStrategy == NEAREST_POINT_FIXED_STEP)
-    {
-      // Range 1 finds the nearest point only if it moves by at most one index per step.
-      step = std::min(step, 0.5 * block->SmallestEdge());
-    }
-    // A step absurdly small for the grid would never finish: refuse it by name.
-    constexpr double MostSamplesAcross = 1e6;
-    if (!(step * MostSamplesAcross >= block->Diagonal()))
-    {
-      return this->Fail("sample distance " + std::to_string(step) +
-        " is too small for this grid: more than a million samples across its diagonal of " +
-        std::to_string(block->Diagonal()) + " (the smallest accepted is " +
-        std::to_string(block->Diagonal() / MostSamplesAcross) + ")");
-    }
-    in.EffectiveStep = std::min(in.EffectiveStep, step);
-    frame.Settings.Step = step;
-    frame.Settings.UnitDistance = unitDistance;
-    frame.Settings.TerminationThreshold = this->EarlyTerminationThreshold;
-    frame.Settings.Abort = &this->AbortRender;
-    frame.Settings.Blend = settings.Blend;
-    frame.Settings.GradientScale = 1e-9 * std::max(valueScale, 1e-300) / block->Diagonal();
-    frame.Strategy = static_cast<vtkCurvilinear::LocatorStrategy>(this->LocatorStrategy);
-    tracers.push_back(block->NewTracer(frame, this->EmptySpaceSkipping && composite));
-    active.push_back(tracers.back().get());
+    return this->Fail(error);
   }
-
   timer->StartTimer();
-  for (const auto& tracer : tracers)
-  {
-    tracer->Bin();
-  }
-  in.Image->SetNumberOfTuples(pixels);
-  if (in.Image->GetNumberOfTuples() != pixels)
-  {
-    return this->Fail("cannot allocate the image of " + std::to_string(width) + " x " +
-      std::to_string(height) + " pixels (" + FormatBytes(16 * pixels) + ")");
-  }
-  FragmentImage fragments;
+  FrameCounters counters;
   bool completed;
-  auto progress = [this](double fraction) {
-    this->InvokeEvent(vtkCommand::ProgressEvent, &fraction);
-    return !this->AbortRender;
-  };
-  const FrameCounters counters = RenderFrame(active, settings, in.Image->GetPointer(0),
-    this->FragmentOutput ? &fragments : nullptr, progress, completed);
+  error = in.CastRays(*this, settings, tracers, counters, completed);
+  if (!error.empty())
+  {
+    return this->Fail(error);
+  }
   if (!completed)
   {
     // Asked for, so not reported as an error.
@@ -593,25 +682,28 @@ bool vtkCurvilinearRayCaster::RenderChecked()
     this->ErrorMessage = "the render was aborted";
     return false;
   }
-  if (this->FragmentOutput)
-  {
-    CopyFragments(fragments, in.FragmentOffsets, in.Fragments);
-    in.FragmentOffsets->Modified();
-    in.Fragments->Modified();
-  }
-  in.Image->Modified();
   timer->StopTimer();
   stats.RenderSeconds = timer->GetElapsedTime();
   stats.Rays = counters.Rays;
   stats.Samples = counters.March.Samples;
   stats.RaysTerminatedEarly = counters.RaysTerminatedEarly;
-  stats.CellsVisited = counters.March.Locator.CellsVisited;
+  stats.CellsVisited = counters.March.Locator.CellsVisited + counters.March.Walk.Cells;
   stats.WalkSteps = counters.March.Locator.WalkSteps;
   stats.GlobalSearches = counters.March.Locator.GlobalSearches;
   stats.PointsCompared = counters.March.Locator.PointsCompared;
   stats.BoundaryTests = counters.BoundaryTests;
+  stats.Jumps = counters.March.Jumps;
+  stats.FaceTests = counters.March.Walk.FaceTests;
+  stats.AllFaceTests = counters.March.Walk.AllFaceTests;
+  stats.SubPieces = counters.March.Integration.SubPieces;
+  stats.Evaluations = counters.March.Integration.Evaluations;
+  stats.ShadedSamples = counters.March.Integration.Shaded;
+  const double values = 4.0 * this->ImageSize[0] * this->ImageSize[1];
+  stats.EstimatedRMSE = 255.0 * std::sqrt(counters.EstimateSquares / values);
+  stats.EstimatedMaximum = 255.0 * counters.EstimateMaximum;
+  stats.TableError = in.Table.TableError();
   this->LastStatistics = stats;
-  in.FrameKey = key;
+  in.FrameKey = std::move(key);
   this->ReportedError.clear();
   return true;
 }
@@ -681,6 +773,11 @@ bool vtkCurvilinearRayCaster::UpdateTransferFunctions()
     in.TransferProperty = nullptr; // checked again next frame
     return this->Fail(error);
   }
+  const double unitDistance = property->GetScalarOpacityUnitDistance(0);
+  if (unitDistance > 0.0 && std::isfinite(unitDistance))
+  {
+    in.Table.Build(in.Transfer, unitDistance);
+  }
   in.TransferProperty = property;
   in.TransferTime = property->GetMTime();
   return true;
@@ -691,7 +788,8 @@ void vtkCurvilinearRayCaster::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Input: " << this->Internal->Input.Get() << "\n";
-  os << indent << "ArrayName: " << (this->ArrayName.empty() ? "(active scalars)" : this->ArrayName) << "\n";
+  os << indent << "ArrayName: " << (this->ArrayName.empty() ? "(active scalars)" : this->ArrayName)
+     << "\n";
   os << indent << "ArrayAssociation: " << this->ArrayAssociation << "\n";
   os << indent << "ArrayComponent: " << this->ArrayComponent << "\n";
   os << indent << "VolumeProperty: " << this->Internal->Property.Get() << "\n";
@@ -704,6 +802,9 @@ void vtkCurvilinearRayCaster::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
   os << indent << "LocatorStrategy: " << this->LocatorStrategy << "\n";
   os << indent << "EarlyTerminationThreshold: " << this->EarlyTerminationThreshold << "\n";
+  os << indent << "Tolerance: " << this->Tolerance << "\n";
+  os << indent << "ReferenceLength: " << this->ReferenceLength << "\n";
+  os << indent << "ErrorEstimateOutput: " << this->ErrorEstimateOutput << "\n";
   os << indent << "BlendMode: " << this->BlendMode << "\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
   os << indent << "FragmentOutput: " << this->FragmentOutput << "\n";

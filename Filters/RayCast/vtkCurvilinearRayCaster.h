@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkCurvilinearRayCaster
  * @brief   CPU ray caster that renders a vtkStructuredGrid directly, without resampling.
@@ -157,8 +159,22 @@ public:
 
   ///@{
   /**
-   * Distance between samples along a ray in world units. 0 (the default) chooses it from
-   * the grid: half the median cell size (cube root of the cell volume).
+   * The error the image may have, in 1/255 of premultiplied RGBA per pixel (default 0.25).
+   * With the cell walk (CELL_WALK) the caster integrates each piece of ray in a cell to its
+   * share of it, and the frame's statistics report the estimated error; early termination
+   * leaves out at most a quarter of it. The other locator strategies sample at fixed
+   * steps and ignore it.
+   */
+  vtkSetClampMacro(Tolerance, double, 1e-6, 255.0);
+  vtkGetMacro(Tolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * With the cell walk: the longest step between samples inside a cell, in world units; 0
+   * (the default) for no bound beyond what the tolerance asks for. With the other locator
+   * strategies: the distance between samples; 0 chooses half the median cell size (cube
+   * root of the cell volume).
    */
   vtkSetClampMacro(SampleDistance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(SampleDistance, double);
@@ -171,9 +187,35 @@ public:
   ///@}
 
   ///@{
-  /// Opacity at which a ray stops (default 0.995: the light left is at most 0.5%).
-  vtkSetClampMacro(EarlyTerminationThreshold, double, 0.0, 1.0);
+  /**
+   * The length over which the cell walk shares the tolerance out along a ray (default 0:
+   * the diagonal of the bounds of all the input's blocks). A process that renders some
+   * blocks of a dataset distributed over several sets the whole dataset's diagonal, so
+   * that every process integrates each piece of a ray alike.
+   */
+  vtkSetClampMacro(ReferenceLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ReferenceLength, double);
+  ///@}
+
+  ///@{
+  /**
+   * Opacity at which a ray stops. The default, -1, derives it from the tolerance: a ray
+   * stops when the light left is a quarter of the tolerance (at 0.25/255, an opacity of
+   * 0.99975), so what it leaves out stays within the error accepted.
+   */
+  vtkSetClampMacro(EarlyTerminationThreshold, double, -1.0, 1.0);
   vtkGetMacro(EarlyTerminationThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * Also keep, per pixel, the estimated error of each of its RGBA values (default off;
+   * GetErrorEstimate()). The frame's statistics report its root mean square and maximum
+   * either way.
+   */
+  vtkSetMacro(ErrorEstimateOutput, bool);
+  vtkGetMacro(ErrorEstimateOutput, bool);
+  vtkBooleanMacro(ErrorEstimateOutput, bool);
   ///@}
 
   ///@{
@@ -220,8 +262,8 @@ public:
    * rendered with this caster's settings and image size) into GetImage(). Returns false
    * with an error if their sizes do not match the image.
    */
-  bool CompositeFragments(const std::vector<vtkIdTypeArray*>& offsets,
-    const std::vector<vtkDoubleArray*>& fragments);
+  bool CompositeFragments(
+    const std::vector<vtkIdTypeArray*>& offsets, const std::vector<vtkDoubleArray*>& fragments);
 
   ///@{
   /**
@@ -250,22 +292,29 @@ public:
   /// The last image: ImageSize[0] * ImageSize[1] tuples of premultiplied RGBA.
   vtkFloatArray* GetImage();
 
+  /// The last frame's estimated error per pixel (ErrorEstimateOutput on), like the image.
+  vtkFloatArray* GetErrorEstimate();
+
   /// Why the last Render() failed (empty after a successful one).
   const std::string& GetErrorMessage() const { return this->ErrorMessage; }
 
   /**
    * Sample distance used by the last frame (the automatic one if SampleDistance is 0; with
-   * several blocks, each uses its own automatic step and this is the smallest).
+   * several blocks, each uses its own automatic step and this is the smallest); with the
+   * cell walk the longest step allowed (infinite without a bound).
    */
   double GetEffectiveSampleDistance() const;
+
+  /// The opacity at which the last frame's rays stopped (see EarlyTerminationThreshold).
+  double GetEffectiveTerminationThreshold() const;
 
   /// Timings and counts of the last frame.
   struct Statistics
   {
     double PrepareSeconds = 0.0; // acceleration structures built for this frame
     double RenderSeconds = 0.0;  // casting the rays
-    bool Cached = false;          // nothing changed: the previous image was returned
-    int Blocks = 0;               // structured grids rendered
+    bool Cached = false;         // nothing changed: the previous image was returned
+    int Blocks = 0;              // structured grids rendered
     long long Rays = 0;
     long long Samples = 0;
     long long RaysTerminatedEarly = 0;
@@ -275,27 +324,18 @@ public:
     long long PointsCompared = 0;
     long long BoundaryTests = 0;
     long long AccelerationBytes = 0; // memory of the structures kept between frames
+    // The cell walk (CELL_WALK)
+    long long Jumps = 0;         // walks resumed in a located cell (after skipping)
+    long long FaceTests = 0;     // ray/face crossing tests
+    long long AllFaceTests = 0;  // exits for which every face of the cell was tested
+    long long SubPieces = 0;     // linear sub-pieces composited
+    long long Evaluations = 0;   // scalar evaluations inside cells
+    long long ShadedSamples = 0; // shading evaluations
+    double EstimatedRMSE = 0.0;  // the error estimate over the image, in 1/255
+    double EstimatedMaximum = 0.0;
+    double TableError = 0.0; // relative error of the pre-integration tables
   };
   const Statistics& GetStatistics() const { return this->LastStatistics; }
-
-  /**
-   * Selects a threaded vtkSMPTools backend when the process still uses the Sequential one
-   * (Debian's VTK default) and VTK_SMP_BACKEND_IN_USE does not say otherwise.
-   * Returns the backend in use.
-   */
-  static std::string UseThreadedBackend();
-
-  /**
-   * Bytes this process may still allocate: the smaller of the machine's physical memory
-   * (sysconf) and what its address-space and data-segment limits (setrlimit) leave beside
-   * what it already uses (/proc/self/status). Render() refuses,
-   * with an error and before allocating, an image or a grid whose structures would need
-   * more; the grid file readers check the points a file claims against it too.
-   */
-  static long long GetMemoryLimit();
-
-  /// "N MiB" (or GiB) for messages about memory.
-  static std::string FormatBytes(long long bytes);
 
 protected:
   vtkCurvilinearRayCaster();
@@ -309,7 +349,10 @@ protected:
   double NearPlaneDistance = 0.0;
   double SampleDistance = 0.0;
   int LocatorStrategy = CELL_WALK;
-  double EarlyTerminationThreshold = 0.995;
+  double EarlyTerminationThreshold = -1.0;
+  double Tolerance = 0.25;
+  double ReferenceLength = 0.0;
+  bool ErrorEstimateOutput = false;
   int BlendMode = COMPOSITE_BLEND;
   bool EmptySpaceSkipping = true;
   bool FragmentOutput = false;

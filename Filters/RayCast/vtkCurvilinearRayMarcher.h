@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkCurvilinearRayMarcher.h
  * @brief  Samples a stretch of ray through one grid and composites it front to back.
@@ -22,6 +24,7 @@
 
 #include "vtkCurvilinearBoundarySurface.h"
 #include "vtkCurvilinearCellLocator.h"
+#include "vtkCurvilinearMarchCounters.h"
 #include "vtkCurvilinearShading.h"
 #include "vtkCurvilinearTransferFunction.h"
 
@@ -33,18 +36,15 @@
 namespace vtkCurvilinear
 {
 
-enum class BlendMode
-{
-  Composite = 0,
-  MaximumIntensity = 1,
-  MinimumIntensity = 2
-};
+/// The caster's blend modes (vtkCurvilinearRayCaster::BlendModes).
+using BlendMode = vtkCurvilinearRayCaster::BlendModes;
 
 /// A stretch of ray that may contain non-transparent samples.
 struct Span
 {
   double T0;
   double T1;
+  long long Brick = -1; // the brick whose box starts the span (-1: none, no skipping)
 };
 
 struct MarchSettings
@@ -52,9 +52,9 @@ struct MarchSettings
   double Step = 1.0;
   double UnitDistance = 1.0;
   double TerminationThreshold = 0.995;
-  BlendMode Blend = BlendMode::Composite;
-  double GradientScale = 0.0; // gradients shorter than this count as vanished
-  const Shading* Shader = nullptr; // null when shading is off
+  BlendMode Blend = vtkCurvilinearRayCaster::COMPOSITE_BLEND;
+  double GradientScale = 0.0;               // gradients shorter than this count as vanished
+  const Shading* Shader = nullptr;          // null when shading is off
   const std::atomic<bool>* Abort = nullptr; // set from any thread to stop the frame, or null
 };
 
@@ -64,8 +64,11 @@ constexpr long long AbortPollSamples = 256;
 /// Per-thread work counters of the marcher.
 struct MarchCounters
 {
-  long long Samples = 0;
+  long long Samples = 0; // samples taken (pieces of ray in a cell, for the cell walk)
+  long long Jumps = 0;   // cell walks resumed after skipping, or after a lost step
   LocatorCounters Locator;
+  WalkCounters Walk;
+  IntegrationCounters Integration;
 };
 
 /// What a ray has gathered so far: composited colour and opacity, or the extreme value.
@@ -76,13 +79,27 @@ struct Accumulator
   double Extreme = 0.0;
   bool HasExtreme = false;
   bool Aborted = false; // the frame's abort flag stopped this ray: the values are partial
+  /// The estimated error, to first order (vtkCurvilinearPieceIntegrator.h): the sum of the
+  /// optical depth errors, of the emission errors weighted by transmittance, and of the
+  /// depth errors times the colour composited so far; and the transmittance left out by
+  /// early termination.
+  double DepthError = 0.0;
+  double EmissionError[3] = { 0.0, 0.0, 0.0 };
+  double DepthColorError[3] = { 0.0, 0.0, 0.0 };
+  double LeftOut = 0.0;
 
   void Reset(BlendMode blend)
   {
     this->Color[0] = this->Color[1] = this->Color[2] = this->Alpha = 0.0;
+    this->DepthError = this->LeftOut = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      this->EmissionError[k] = this->DepthColorError[k] = 0.0;
+    }
     this->HasExtreme = false;
     this->Aborted = false;
-    this->Extreme = blend == BlendMode::MinimumIntensity ? HUGE_VAL : -HUGE_VAL;
+    this->Extreme =
+      blend == vtkCurvilinearRayCaster::MINIMUM_INTENSITY_BLEND ? HUGE_VAL : -HUGE_VAL;
   }
 
   /// Premultiplied RGBA: the composited colour, or the extreme value through the
@@ -91,7 +108,7 @@ struct Accumulator
   {
     double color[3] = { this->Color[0], this->Color[1], this->Color[2] };
     double alpha = this->Alpha;
-    if (blend != BlendMode::Composite)
+    if (blend != vtkCurvilinearRayCaster::COMPOSITE_BLEND)
     {
       alpha = 0.0;
       color[0] = color[1] = color[2] = 0.0;
@@ -110,6 +127,25 @@ struct Accumulator
       rgba[k] = static_cast<float>(color[k]);
     }
     rgba[3] = static_cast<float>(alpha);
+  }
+
+  /**
+   * The estimated error of the composited RGBA: an error d_k in piece k's optical depth
+   * dims everything behind it, so dC = sum T_k dE_k - C sum d_k + sum d_k C_k (C_k the
+   * colour composited up to k) and dA = (1 - A) sum d_k; plus what early termination left
+   * out, at the mean colour so far.
+   */
+  void Estimate(float error[4]) const
+  {
+    const double mean = this->Alpha > 0.0 ? 1.0 / this->Alpha : 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double colour =
+        this->EmissionError[k] - this->Color[k] * this->DepthError + this->DepthColorError[k];
+      error[k] = static_cast<float>(std::fabs(colour) + this->LeftOut * this->Color[k] * mean);
+    }
+    error[3] =
+      static_cast<float>(std::fabs((1.0 - this->Alpha) * this->DepthError) + this->LeftOut);
   }
 };
 
@@ -142,8 +178,8 @@ public:
     const double h = length / n;
     this->Exponent = h / this->Settings.UnitDistance;
     this->Locator.Restart(interval.EntryCell);
-    auto span = std::lower_bound(spans.begin(), spans.end(), interval.T0,
-      [](const Span& s, double t) { return s.T1 < t; });
+    auto span = std::lower_bound(
+      spans.begin(), spans.end(), interval.T0, [](const Span& s, double t) { return s.T1 < t; });
     for (; span != spans.end() && span->T0 <= interval.T1; ++span)
     {
       // Sample indices whose midpoints fall in the span (clipped to the interval first,
@@ -189,8 +225,8 @@ private:
     }
     if (this->ScalarGeneration != this->Locator.CellGeneration)
     {
-      this->Grid.LoadScalar(this->Locator.Ijk[0], this->Locator.Ijk[1], this->Locator.Ijk[2],
-        this->Scalar);
+      this->Grid.LoadScalar(
+        this->Locator.Ijk[0], this->Locator.Ijk[1], this->Locator.Ijk[2], this->Scalar);
       this->ScalarGeneration = this->Locator.CellGeneration;
     }
     const bool cellData = this->Grid.ScalarAssociation == Association::Cells;
@@ -199,10 +235,11 @@ private:
     {
       return false;
     }
-    if (this->Settings.Blend != BlendMode::Composite)
+    if (this->Settings.Blend != vtkCurvilinearRayCaster::COMPOSITE_BLEND)
     {
-      const bool better = this->Settings.Blend == BlendMode::MaximumIntensity ? s > result.Extreme
-                                                                               : s < result.Extreme;
+      const bool better = this->Settings.Blend == vtkCurvilinearRayCaster::MAXIMUM_INTENSITY_BLEND
+        ? s > result.Extreme
+        : s < result.Extreme;
       if (better)
       {
         result.Extreme = s;
@@ -219,8 +256,8 @@ private:
     auto c = this->Transfer.Color.Evaluate(s);
     if (this->Settings.Shader)
     {
-      c = this->Settings.Shader->Shade(c, this->WorldGradient(cellData), p,
-        this->Settings.GradientScale);
+      c = this->Settings.Shader->Shade(
+        c, this->WorldGradient(cellData), p, this->Settings.GradientScale);
     }
     const double weight = (1.0 - result.Alpha) * corrected;
     for (int k = 0; k < 3; ++k)

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkCurvilinearShading.h
  * @brief  Phong shading of volume samples with the scalar gradient as the normal.
@@ -40,36 +42,53 @@ struct Shading
   Vec3 ToViewer; // -camera direction
   std::vector<ShadingLight> Lights;
 
-  /// Shades colour at point p with world gradient g; gradientScale is the size below
-  /// which a gradient counts as vanished.
-  std::array<double, 3> Shade(
-    const std::array<double, 3>& color, const Vec3& g, const Vec3& p, double gradientScale) const
+  /**
+   * The Phong factors at point p with world gradient g: a colour c is shaded to
+   * c * diffuse + specular per channel (then clamped to [0, 1]); gradientScale is the size
+   * below which a gradient counts as vanished (ambient only).
+   */
+  void Factors(
+    const Vec3& g, const Vec3& p, double gradientScale, double diffuse[3], double specular[3]) const
   {
     const double length = Norm(g);
-    std::array<double, 3> out;
+    for (int c = 0; c < 3; ++c)
+    {
+      diffuse[c] = this->Ambient;
+      specular[c] = 0.0;
+    }
     if (!(length > gradientScale))
     {
-      for (int c = 0; c < 3; ++c)
-      {
-        out[c] = std::min(1.0, color[c] * this->Ambient);
-      }
-      return out;
+      return;
     }
     const Vec3 n = (1.0 / length) * g;
-    Vec3 diffuse(this->Ambient, this->Ambient, this->Ambient);
-    Vec3 specular;
     for (const ShadingLight& light : this->Lights)
     {
       const Vec3 l = light.Positional ? Normalized(light.Position - p) : light.ToLight;
       const double nl = std::fabs(Dot(n, l));
-      diffuse = diffuse + (this->Diffuse * nl) * light.Diffuse;
+      for (int c = 0; c < 3; ++c)
+      {
+        diffuse[c] += this->Diffuse * nl * light.Diffuse[c];
+      }
       if (this->Specular > 0.0)
       {
         const Vec3 h = Normalized(l + this->ToViewer);
         const double nh = std::fabs(Dot(n, h));
-        specular = specular + (this->Specular * std::pow(nh, this->SpecularPower)) * light.Specular;
+        const double s = this->Specular * std::pow(nh, this->SpecularPower);
+        for (int c = 0; c < 3; ++c)
+        {
+          specular[c] += s * light.Specular[c];
+        }
       }
     }
+  }
+
+  /// Shades colour at point p with world gradient g (see Factors).
+  std::array<double, 3> Shade(
+    const std::array<double, 3>& color, const Vec3& g, const Vec3& p, double gradientScale) const
+  {
+    double diffuse[3], specular[3];
+    this->Factors(g, p, gradientScale, diffuse, specular);
+    std::array<double, 3> out;
     for (int c = 0; c < 3; ++c)
     {
       out[c] = std::min(1.0, std::max(0.0, color[c] * diffuse[c] + specular[c]));

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Per-frame binning of projected quads and boxes into image tiles (see the header).
 #include "vtkCurvilinearTileBins.h"
 
@@ -25,7 +27,8 @@ bool ProjectedRect(const RayCamera& camera, const Vec3* points, int count, Pixel
 }
 
 //------------------------------------------------------------------------------
-bool RectOfProjected(const RayCamera& camera, const Vec3* const* projected, int count, PixelRect& rect)
+bool RectOfProjected(
+  const RayCamera& camera, const Vec3* const* projected, int count, PixelRect& rect)
 {
   double lo[2] = { HUGE_VAL, HUGE_VAL }, hi[2] = { -HUGE_VAL, -HUGE_VAL };
   bool anyInFront = false, anyUnprojectable = false;
@@ -56,11 +59,16 @@ bool RectOfProjected(const RayCamera& camera, const Vec3* const* projected, int 
   // projected hull, widened by a margin far above the rounding of the projection (a ray
   // through the item has its pixel centre inside the projection of the item's points).
   constexpr double margin = 1e-4;
-  auto clampToImage = [](double x, int size) { return std::max(-1.0, std::min(static_cast<double>(size), x)); };
-  rect.X0 = std::max(0, static_cast<int>(std::ceil(clampToImage(lo[0] - 0.5 - margin, camera.Width))));
-  rect.Y0 = std::max(0, static_cast<int>(std::ceil(clampToImage(lo[1] - 0.5 - margin, camera.Height))));
-  rect.X1 = std::min(camera.Width - 1, static_cast<int>(std::floor(clampToImage(hi[0] - 0.5 + margin, camera.Width))));
-  rect.Y1 = std::min(camera.Height - 1, static_cast<int>(std::floor(clampToImage(hi[1] - 0.5 + margin, camera.Height))));
+  auto clampToImage = [](double x, int size)
+  { return std::max(-1.0, std::min(static_cast<double>(size), x)); };
+  rect.X0 =
+    std::max(0, static_cast<int>(std::ceil(clampToImage(lo[0] - 0.5 - margin, camera.Width))));
+  rect.Y0 =
+    std::max(0, static_cast<int>(std::ceil(clampToImage(lo[1] - 0.5 - margin, camera.Height))));
+  rect.X1 = std::min(camera.Width - 1,
+    static_cast<int>(std::floor(clampToImage(hi[0] - 0.5 + margin, camera.Width))));
+  rect.Y1 = std::min(camera.Height - 1,
+    static_cast<int>(std::floor(clampToImage(hi[1] - 0.5 + margin, camera.Height))));
   return rect.X0 <= rect.X1 && rect.Y0 <= rect.Y1;
 }
 
@@ -85,7 +93,8 @@ void TileBins::Finish()
   // Counting sort by tile; items keep their order within a tile, so results are the
   // same whatever the thread count.
   this->Offsets.assign(static_cast<std::size_t>(this->NumberOfTiles()) + 1, 0);
-  auto forEachTile = [this](const PixelRect& rect, auto&& visit) {
+  auto forEachTile = [this](const PixelRect& rect, auto&& visit)
+  {
     for (int ty = rect.Y0 / TileSize; ty <= rect.Y1 / TileSize; ++ty)
     {
       for (int tx = rect.X0 / TileSize; tx <= rect.X1 / TileSize; ++tx)
@@ -106,7 +115,8 @@ void TileBins::Finish()
   std::vector<int> fill(this->Offsets.begin(), this->Offsets.end() - 1);
   for (const Entry& entry : this->Added)
   {
-    forEachTile(entry.Rect, [this, &fill, &entry](int tile) { this->Entries[fill[tile]++] = entry; });
+    forEachTile(
+      entry.Rect, [this, &fill, &entry](int tile) { this->Entries[fill[tile]++] = entry; });
   }
 }
 

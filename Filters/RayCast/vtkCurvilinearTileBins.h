@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkCurvilinearTileBins.h
  * @brief  Sorts boundary quads and brick boxes into the image tiles they may cover.
@@ -39,7 +41,8 @@ bool ProjectedRect(const RayCamera& camera, const Vec3* points, int count, Pixel
  * The same from points already projected: (pixel x, pixel y, depth), with NaN pixel
  * coordinates for points the camera cannot project.
  */
-bool RectOfProjected(const RayCamera& camera, const Vec3* const* projected, int count, PixelRect& rect);
+bool RectOfProjected(
+  const RayCamera& camera, const Vec3* const* projected, int count, PixelRect& rect);
 
 class TileBins
 {

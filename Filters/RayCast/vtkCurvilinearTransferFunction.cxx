@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Copies VTK transfer functions into exact piecewise linear evaluators (see the header).
 #include "vtkCurvilinearTransferFunction.h"
 
@@ -53,7 +55,8 @@ using Color3 = PiecewiseLinear<3>::Value;
  * there its colours stay within the end colours' difference of them, so such a segment
  * (ends within CloseColors in every channel) is taken as linear in RGB.
  */
-void SampleCIEDE2000(vtkColorTransferFunction* color, std::vector<double>& x, std::vector<Color3>& y)
+void SampleCIEDE2000(
+  vtkColorTransferFunction* color, std::vector<double>& x, std::vector<Color3>& y)
 {
   constexpr double CloseColors = 0.05;
   const int size = color->GetSize();
@@ -144,6 +147,7 @@ void PiecewiseLinear<Channels>::Set(std::vector<double> x, std::vector<Value> y,
   }
   this->X = std::move(x);
   this->Y = std::move(y);
+  this->BreakPositions = this->X;
   this->Below = clamping ? this->Y.front() : Value{};
   this->Above = clamping ? this->Y.back() : Value{};
   const double width = this->X.back() - this->X.front();
@@ -190,6 +194,7 @@ std::string TransferFunction::SetColor(vtkColorTransferFunction* color)
   std::vector<PiecewiseLinear<3>::Value> y;
   const int size = color ? color->GetSize() : 0;
   const bool ciede2000 = size > 0 && color->GetColorSpace() == VTK_CTF_LAB_CIEDE2000;
+  std::vector<double> breaks; // the control points, sampled or not
   // Checked before VTK evaluates anything: a non-finite scalar gives a non-finite range,
   // on which vtkDiscretizableColorTransferFunction asserts.
   for (int n = 0; n < size; ++n)
@@ -201,6 +206,7 @@ std::string TransferFunction::SetColor(vtkColorTransferFunction* color)
     {
       return NodeError("colour", n, node, 4, "the scalar and r, g, b must be finite");
     }
+    breaks.push_back(node[0]);
     // VTK refuses a midpoint or sharpness outside [0, 1] when a node is added, but lets a
     // NaN through, on which its evaluation crashes.
     if (!(node[4] >= 0.0 && node[4] <= 1.0 && node[5] >= 0.0 && node[5] <= 1.0))
@@ -210,9 +216,11 @@ std::string TransferFunction::SetColor(vtkColorTransferFunction* color)
     // VTK's CIEDE2000 path search indexes a table of in-gamut colours: outside [0, 1] it
     // crashes or runs for minutes.
     if (ciede2000 &&
-      !(ClampUnit(node[1]) == node[1] && ClampUnit(node[2]) == node[2] && ClampUnit(node[3]) == node[3]))
+      !(ClampUnit(node[1]) == node[1] && ClampUnit(node[2]) == node[2] &&
+        ClampUnit(node[3]) == node[3]))
     {
-      return NodeError("colour", n, node, 4, "in the CIEDE2000 colour space r, g, b must be in [0, 1]");
+      return NodeError(
+        "colour", n, node, 4, "in the CIEDE2000 colour space r, g, b must be in [0, 1]");
     }
   }
   bool linear = size > 0 && color->GetColorSpace() == VTK_CTF_RGB &&
@@ -251,8 +259,8 @@ std::string TransferFunction::SetColor(vtkColorTransferFunction* color)
         std::to_string(values) + "; it must be 1 to " + std::to_string(MostValues);
     }
     // UseLogScale keeps the map's own lookup table logarithmic whatever its scale says.
-    const bool logarithmic = color->GetScale() != VTK_CTF_LINEAR ||
-      (discretizable && discretizable->GetUseLogScale());
+    const bool logarithmic =
+      color->GetScale() != VTK_CTF_LINEAR || (discretizable && discretizable->GetUseLogScale());
     if (ciede2000 && (logarithmic || (indexed && !discretized)))
     {
       return "the colour transfer function uses the CIEDE2000 colour space with a "
@@ -293,6 +301,10 @@ std::string TransferFunction::SetColor(vtkColorTransferFunction* color)
   }
   const bool clamping = color && color->GetClamping();
   this->Color.Set(x, y, clamping);
+  if (size > 0)
+  {
+    this->Color.SetBreaks(std::move(breaks));
+  }
   if (color && clamping && size > 0)
   {
     PiecewiseLinear<3>::Value below = y.front(), above = y.back();
@@ -316,8 +328,8 @@ namespace
 {
 /// Copies a piecewise function's nodes, values clamped to [0, 1]; an error, copying
 /// nothing, unless every node's scalar and value are finite.
-std::string CopyPiecewise(vtkPiecewiseFunction* function, const char* what,
-  std::vector<double>& x, std::vector<PiecewiseLinear<1>::Value>& y)
+std::string CopyPiecewise(vtkPiecewiseFunction* function, const char* what, std::vector<double>& x,
+  std::vector<PiecewiseLinear<1>::Value>& y, std::vector<double>& breaks)
 {
   const int size = function ? function->GetSize() : 0;
   bool linear = true;
@@ -341,6 +353,7 @@ std::string CopyPiecewise(vtkPiecewiseFunction* function, const char* what,
     x.push_back(node[0]);
     y.push_back({ ClampUnit(node[1]) });
   }
+  breaks = x;
   if (size > 0 && !linear)
   {
     const double low = x.front(), high = x.back();
@@ -362,7 +375,8 @@ std::string TransferFunction::SetGray(vtkPiecewiseFunction* gray)
 {
   std::vector<double> x;
   std::vector<PiecewiseLinear<1>::Value> y;
-  const std::string error = CopyPiecewise(gray, "gray", x, y);
+  std::vector<double> breaks;
+  const std::string error = CopyPiecewise(gray, "gray", x, y, breaks);
   if (!error.empty())
   {
     return error;
@@ -373,6 +387,10 @@ std::string TransferFunction::SetGray(vtkPiecewiseFunction* gray)
     rgb.push_back({ value[0], value[0], value[0] });
   }
   this->Color.Set(x, rgb, gray && gray->GetClamping());
+  if (!breaks.empty())
+  {
+    this->Color.SetBreaks(std::move(breaks));
+  }
   return std::string();
 }
 
@@ -381,12 +399,17 @@ std::string TransferFunction::SetOpacity(vtkPiecewiseFunction* opacity)
 {
   std::vector<double> x;
   std::vector<PiecewiseLinear<1>::Value> y;
-  const std::string error = CopyPiecewise(opacity, "opacity", x, y);
+  std::vector<double> breaks;
+  const std::string error = CopyPiecewise(opacity, "opacity", x, y, breaks);
   if (!error.empty())
   {
     return error;
   }
   this->Opacity.Set(x, y, opacity && opacity->GetClamping());
+  if (!breaks.empty())
+  {
+    this->Opacity.SetBreaks(std::move(breaks));
+  }
   return std::string();
 }
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkCurvilinearTransferFunction.h
  * @brief  Exact, fast evaluation of a volume property's colour and opacity functions.
@@ -82,9 +84,21 @@ public:
 
   bool Empty() const { return this->X.empty(); }
 
+  /// Node positions (sorted; equal neighbours make a step).
+  const std::vector<double>& NodePositions() const { return this->X; }
+
+  /**
+   * Where the function may stop being smooth: its nodes, or, for a function sampled from
+   * another (SetBreaks), that function's own control points; between two breaks the
+   * samples follow a smooth curve, so integration need not cut a ray at every sample.
+   */
+  const std::vector<double>& Breaks() const { return this->BreakPositions; }
+  void SetBreaks(std::vector<double> breaks) { this->BreakPositions = std::move(breaks); }
+
 private:
   static constexpr int Buckets = 512;
   std::vector<double> X;
+  std::vector<double> BreakPositions;
   std::vector<Value> Y;
   Value Below{};
   Value Above{};

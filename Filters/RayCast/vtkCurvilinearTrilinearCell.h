@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkCurvilinearTrilinearCell.h
  * @brief  One hexahedral cell of a structured grid as a trilinear map, and its inverse.
@@ -72,10 +74,7 @@ struct Mat3
 {
   Vec3 Col[3];
 
-  Vec3 operator*(const Vec3& v) const
-  {
-    return v[0] * Col[0] + v[1] * Col[1] + v[2] * Col[2];
-  }
+  Vec3 operator*(const Vec3& v) const { return v[0] * Col[0] + v[1] * Col[1] + v[2] * Col[2]; }
   /// Transpose times vector.
   Vec3 TransposeTimes(const Vec3& v) const
   {
@@ -94,8 +93,18 @@ inline bool Invert(const Mat3& m, Mat3& inverse)
   const Vec3 r1 = Cross(m.Col[2], m.Col[0]);
   const Vec3 r2 = Cross(m.Col[0], m.Col[1]);
   const double det = Dot(m.Col[0], r0);
-  const double scale = Norm(m.Col[0]) * Norm(m.Col[1]) * Norm(m.Col[2]);
-  if (!(std::fabs(det) > 1e-13 * scale))
+  // |det| > 1e-13 |c0| |c1| |c2|, squared (no square roots on this hot path) unless the
+  // squares leave the range of doubles.
+  const double scale2 = Dot(m.Col[0], m.Col[0]) * Dot(m.Col[1], m.Col[1]) * Dot(m.Col[2], m.Col[2]);
+  const double det2 = det * det;
+  if (det2 > 0.0 && det2 < HUGE_VAL && scale2 > 0.0 && scale2 < HUGE_VAL)
+  {
+    if (!(det2 > 1e-26 * scale2))
+    {
+      return false;
+    }
+  }
+  else if (!(std::fabs(det) > 1e-13 * Norm(m.Col[0]) * Norm(m.Col[1]) * Norm(m.Col[2])))
   {
     return false;
   }
@@ -126,8 +135,7 @@ struct TrilinearScalar
   double Evaluate(const Vec3& r) const
   {
     const double u = r[0], v = r[1], w = r[2];
-    return C[0] + u * (C[1] + v * (C[4] + w * C[7]) + w * C[5]) + v * (C[2] + w * C[6]) +
-      w * C[3];
+    return C[0] + u * (C[1] + v * (C[4] + w * C[7]) + w * C[5]) + v * (C[2] + w * C[6]) + w * C[3];
   }
   /// Derivatives with respect to u, v, w.
   Vec3 ParametricGradient(const Vec3& r) const
@@ -160,10 +168,10 @@ struct TrilinearGeometry
     const double uv = u * v, uw = u * w, vw = v * w, uvw = uv * w;
     return { C[0][0] + u * C[1][0] + v * C[2][0] + w * C[3][0] + uv * C[4][0] + uw * C[5][0] +
         vw * C[6][0] + uvw * C[7][0],
-      C[0][1] + u * C[1][1] + v * C[2][1] + w * C[3][1] + uv * C[4][1] + uw * C[5][1] + vw * C[6][1] +
-        uvw * C[7][1],
-      C[0][2] + u * C[1][2] + v * C[2][2] + w * C[3][2] + uv * C[4][2] + uw * C[5][2] + vw * C[6][2] +
-        uvw * C[7][2] };
+      C[0][1] + u * C[1][1] + v * C[2][1] + w * C[3][1] + uv * C[4][1] + uw * C[5][1] +
+        vw * C[6][1] + uvw * C[7][1],
+      C[0][2] + u * C[1][2] + v * C[2][2] + w * C[3][2] + uv * C[4][2] + uw * C[5][2] +
+        vw * C[6][2] + uvw * C[7][2] };
   }
   Mat3 Jacobian(const Vec3& r) const
   {
@@ -213,8 +221,8 @@ inline Vec3 Clamped(const Vec3& r)
  * outside the cell (useful to know which neighbour to try next). On return the inverse
  * Jacobian at r is in inverseJacobian when hasInverse is set.
  */
-inline bool InverseMap(const TrilinearGeometry& cell, const Vec3& p, Vec3& r,
-  Mat3& inverseJacobian, bool& hasInverse, int maxIterations = 16)
+inline bool InverseMap(const TrilinearGeometry& cell, const Vec3& p, Vec3& r, Mat3& inverseJacobian,
+  bool& hasInverse, int maxIterations = 16)
 {
   const double tolerance = 1e-12 * cell.Size() + 1e-300;
   Vec3 residual = cell.Evaluate(r) - p;
@@ -263,8 +271,7 @@ inline bool InverseMap(const TrilinearGeometry& cell, const Vec3& p, Vec3& r,
     Vec3 next = r - factor * step;
     Vec3 nextResidual = cell.Evaluate(next) - p;
     double nextNorm = MaxAbs(nextResidual);
-    for (int halving = 0; halving < 8 && nextNorm > residualNorm && nextNorm > tolerance;
-         ++halving)
+    for (int halving = 0; halving < 8 && nextNorm > residualNorm && nextNorm > tolerance; ++halving)
     {
       factor *= 0.5;
       next = r - factor * step;
@@ -292,12 +299,12 @@ inline bool InverseMap(const TrilinearGeometry& cell, const Vec3& p, Vec3& r,
  * converge (folded or strongly twisted cells). Returns true if a solution inside the cell
  * was found; r is then that solution.
  */
-inline bool InverseMapInside(const TrilinearGeometry& cell, const Vec3& p, Vec3& r,
-  Mat3& inverseJacobian, bool& hasInverse)
+inline bool InverseMapInside(
+  const TrilinearGeometry& cell, const Vec3& p, Vec3& r, Mat3& inverseJacobian, bool& hasInverse)
 {
   static const double starts[9][3] = { { 0.5, 0.5, 0.5 }, { 0.1, 0.1, 0.1 }, { 0.9, 0.1, 0.1 },
-    { 0.1, 0.9, 0.1 }, { 0.9, 0.9, 0.1 }, { 0.1, 0.1, 0.9 }, { 0.9, 0.1, 0.9 },
-    { 0.1, 0.9, 0.9 }, { 0.9, 0.9, 0.9 } };
+    { 0.1, 0.9, 0.1 }, { 0.9, 0.9, 0.1 }, { 0.1, 0.1, 0.9 }, { 0.9, 0.1, 0.9 }, { 0.1, 0.9, 0.9 },
+    { 0.9, 0.9, 0.9 } };
   for (const auto& start : starts)
   {
     Vec3 candidate(start[0], start[1], start[2]);

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Expected images computed from the geometry alone, independently of both renderers.
 
 For a point field that is a linear function of position (s = g.x + c at every grid
@@ -266,6 +268,85 @@ def integrate(origins, directions, segments, field, transfer, samples=256, chunk
     return np.concatenate([accumulated, (1.0 - transmittance)[:, None]], axis=1)
 
 
+def _linear_piece(sa, sb, length, transfer, steps):
+    """(premultiplied colour, alpha) of a stretch of ray along which the scalar goes
+    linearly from sa to sb over `length`: cut at the transfer functions' nodes, between
+    which opacity and colour are linear, so each part is smooth and `steps` midpoints per
+    part converge on it however narrow the part. Where the opacity reaches 1 (within 1e-12)
+    the ray is opaque at once, in the colour there (scene-format.md)."""
+    color = np.asarray(transfer["color"], float)
+    opacity = np.asarray(transfer["opacity"], float)
+    unit = transfer.get("unit_distance", 1.0)
+    level = 1.0 - 1e-12
+
+    def scalar(f):
+        return sa + np.asarray(f) * (sb - sa)
+
+    def rgb(s):
+        return np.stack([np.interp(s, color[:, 0], color[:, 1 + j]) for j in range(3)], axis=-1)
+
+    breaks = [0.0, 1.0]
+    if sb != sa:
+        nodes = np.union1d(color[:, 0], opacity[:, 0])
+        inside = nodes[(nodes > min(sa, sb)) & (nodes < max(sa, sb))]
+        breaks = np.concatenate([[0.0], np.sort((inside - sa) / (sb - sa)), [1.0]])
+    accumulated, transmittance = np.zeros(3), 1.0
+    for f0, f1 in zip(breaks[:-1], breaks[1:]):
+        if not f1 > f0:
+            continue
+        # The opacity is linear inside the part: its one-sided values at the part's ends
+        # (read just inside) tell where it first reaches the level, if it does.
+        inner = 1e-12 * (f1 - f0)
+        a0, a1 = np.interp(scalar([f0 + inner, f1 - inner]), opacity[:, 0], opacity[:, 1])
+        end = f1
+        if a0 >= level:
+            end = f0
+        elif a1 >= level:
+            end = f0 + (f1 - f0) * (level - a0) / (a1 - a0)
+        if end > f0:
+            f = f0 + (end - f0) * (np.arange(steps) + 0.5) / steps
+            a = np.clip(np.interp(scalar(f), opacity[:, 0], opacity[:, 1]), 0.0, level)
+            step_alpha = -np.expm1(np.log1p(-a) * (length * (end - f0) / steps / unit))
+            through = np.cumprod(1.0 - step_alpha)
+            before = np.concatenate([[1.0], through[:-1]])
+            accumulated += transmittance * (before * step_alpha) @ rgb(scalar(f))
+            transmittance *= through[-1]
+        if end < f1:
+            accumulated += transmittance * rgb(scalar(end))
+            return accumulated, 1.0
+    return accumulated, 1.0 - transmittance
+
+
+def integrate_pieces(origins, directions, segments, field, transfer, steps=4096):
+    """Premultiplied RGBA (N, 4) of the emission-absorption integral over the segments,
+    for a field linear (or constant) along each segment, as a linear field is everywhere
+    and a cell-constant field between the cell faces (split_at_planes): the field is read
+    at each segment's ends and middle (empty where it is NaN there), and each segment is
+    integrated exactly between the transfer functions' nodes (_linear_piece), so narrow
+    peaks, steps and layers thinner than any step are exact. Raises if a field is not
+    linear along a segment."""
+    accumulated = np.zeros((len(origins), 3))
+    transmittance = np.ones(len(origins))
+    for n in range(len(origins)):
+        for k in range(segments.shape[1]):
+            t0, t1 = segments[n, k]
+            if np.isnan(t0) or not t1 > t0 or transmittance[n] == 0.0:
+                continue
+            # Just inside the ends: a cell-constant field takes the cell's value there.
+            inside = 1e-9 * (t1 - t0)
+            ends = origins[n] + np.array([t0 + inside, 0.5 * (t0 + t1), t1 - inside])[:, None] * \
+                directions[n]
+            s0, sm, s1 = field(ends)
+            if np.isnan(sm):
+                continue
+            if not abs(sm - 0.5 * (s0 + s1)) <= 1e-9 * (abs(s0) + abs(s1) + 1.0):
+                raise ValueError("the field is not linear along a segment")
+            color, alpha = _linear_piece(s0, s1, t1 - t0, transfer, steps)
+            accumulated[n] += transmittance[n] * color
+            transmittance[n] *= 1.0 - alpha
+    return np.concatenate([accumulated, (1.0 - transmittance)[:, None]], axis=1)
+
+
 def _moved_rays(camera, origins, directions, distance):
     """The rays moved by +-distance along the image's right and up axes (parallel camera)
     or turned by about +-distance radians towards them (perspective): four (origins,
@@ -308,7 +389,7 @@ def _settle_delicate(camera, origins, directions, points, segments, reliable, ji
     return chosen, ambiguous
 
 
-def expected_image(scene, points, field, samples=256, jitter=1e-7, planes=None):
+def expected_image(scene, points, field, samples=256, jitter=1e-7, planes=None, pieces=False):
     """The exact image of a scene whose grid has the given points and whose field is
     field(points), and the mask of its ambiguous pixels, both H x W.
 
@@ -319,7 +400,9 @@ def expected_image(scene, points, field, samples=256, jitter=1e-7, planes=None):
     silhouette edge). The unmoved ray's segments are used when they are reliable and agree
     with the moved rays, else those of a moved ray (a ray along an edge or through a
     vertex of the boundary). With planes (see split_at_planes), the segments are cut at
-    the cell faces of a rectilinear grid first, for fields that jump there."""
+    the cell faces of a rectilinear grid first, for fields that jump there. With pieces,
+    each segment is integrated exactly as a linear piece (integrate_pieces) instead of at
+    `samples` midpoints."""
     camera, (width, height) = scene["camera"], scene["image"]["size"]
     origins, directions = camera_rays(camera, (width, height))
     segments, reliable, delicate = boundary_segments(origins, directions, points)
@@ -335,5 +418,8 @@ def expected_image(scene, points, field, samples=256, jitter=1e-7, planes=None):
         segments[rays, :settled.shape[1]] = settled
     if planes is not None:
         segments = split_at_planes(origins, directions, segments, planes)
-    rgba = integrate(origins, directions, segments, field, scene["transfer_function"], samples)
+    if pieces:
+        rgba = integrate_pieces(origins, directions, segments, field, scene["transfer_function"])
+    else:
+        rgba = integrate(origins, directions, segments, field, scene["transfer_function"], samples)
     return rgba.reshape(height, width, 4), ambiguous.reshape(height, width)

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Hard curvilinear grids for the robustness tests, built with VTK and written as .vts.
 
 Points are numpy arrays of shape (nk, nj, ni, 3) (i fastest, as VTK stores them). Every

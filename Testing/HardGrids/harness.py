@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Renders the views of one hard-grid case and runs the checks every case shares.
 
 For each view, cvrender renders the scene with a small step and no early termination,
@@ -28,8 +30,7 @@ import numpy as np
 import exact
 
 sys.path.insert(0, os.path.join(os.environ["CURVILINEAR_SOURCE"], "Testing", "Python"))
-# SHARED_DATA is used by the tests through this module.
-from cvtest import BUILD, CVRENDER, SHARED_DATA, SKIP  # noqa: E402
+from cvtest import BUILD, CVRENDER, SKIP  # noqa: E402
 
 CVREFERENCE = os.environ.get("CVREFERENCE", "")
 TIMEOUT_S = 120  # for cvrender; cvreference is slow on purpose and gets longer
@@ -73,6 +74,10 @@ class View:
     reference_bounds: Bounds = REFERENCE_BOUNDS
     same_as: str = None  # an earlier view whose cvrender image this one must reproduce
     same_bounds: Bounds = None
+    # Rendered at the renderer's default settings (the scene's own render section, the
+    # default tolerance and early termination) instead of a small step without early
+    # termination; the frame's error estimate is then checked against the exact image too.
+    defaults: bool = False
 
 
 COLORS = [[0.0, 0.1, 0.3, 1.0], [0.5, 0.2, 1.0, 0.3], [1.0, 1.0, 0.4, 0.1]]
@@ -126,9 +131,10 @@ def scene(grid_file, array, camera, size, transfer, association="point"):
 
 
 def exact_view(name, scene, points, field, sample_distance, samples=256, planes=None,
-               **options):
+               pieces=False, **options):
     """A view compared with its exact image (exact.expected_image)."""
-    expected, ambiguous = exact.expected_image(scene, points, field, samples, planes=planes)
+    expected, ambiguous = exact.expected_image(scene, points, field, samples, planes=planes,
+                                               pieces=pieces)
     return View(name, scene, sample_distance, exact=expected, ambiguous=ambiguous, **options)
 
 
@@ -196,13 +202,36 @@ class Checker:
         self.expect(largest <= bounds.max_error,
                     f"{label}: max {largest:.2e} > {bounds.max_error:.0e}")
 
+    def check_estimate(self, image, exact_image, ambiguous, stats):
+        """The frame's estimated error against its true error (RMSE and largest, in 1/255):
+        it must bound it, up to 0.01/255 (errors that small are the exact image's own and
+        float rounding), and exceed it at most three times, up to a quarter of the
+        tolerance (a pessimism the user cannot tell from well inside the tolerance).
+        Measured over the pixels that are not ambiguous."""
+        counted = ~ambiguous if ambiguous is not None else np.ones(image.shape[:2], bool)
+        error = np.abs(image.astype(float) - exact_image)[counted] * 255.0
+        rmse = float(np.sqrt(np.mean(error ** 2))) if error.size else 0.0
+        largest = float(error.max()) if error.size else 0.0
+        estimate, tolerance = stats["estimated_error"], stats["tolerance"]
+        print(f"  estimate: RMSE {estimate['rmse']:.3g}/255 against {rmse:.3g}/255 true, "
+              f"max {estimate['max']:.3g}/255 against {largest:.3g}/255 "
+              f"(tolerance {tolerance:g}/255)")
+        for name, estimated, true in (("rmse", estimate["rmse"], rmse),
+                                      ("max", estimate["max"], largest)):
+            self.expect(estimated >= true - 0.01,
+                        f"estimate: {name} {estimated:.3g}/255 does not bound {true:.3g}/255")
+            self.expect(estimated <= 3.0 * true + 0.25 * tolerance,
+                        f"estimate: {name} {estimated:.3g}/255 exceeds {true:.3g}/255 more "
+                        "than three times by more than a quarter of the tolerance")
+
     def view(self, view):
         """All checks of one view."""
         path = os.path.join(self.folder, f"{self.case}_{view.name}.json")
         with open(path, "w") as f:
             json.dump(view.scene, f, indent=1)
         print(f"view {view.name} ({path})")
-        step = ["--sample-distance", repr(view.sample_distance), "--early-termination", "1"]
+        step = [] if view.defaults else ["--sample-distance", repr(view.sample_distance),
+                                         "--early-termination", "1"]
         base = os.path.join(self.folder, f"{self.case}_{view.name}")
         one, t1 = self.run(CVRENDER, path, base + "_threads1.npy", "--threads", "1", *step)
         two, t2 = self.run(CVRENDER, path, base + "_cvrender.npy", "--threads", "2", *step,
@@ -210,7 +239,8 @@ class Checker:
         if one is None or two is None:
             return
         with open(base + "_stats.json") as f:
-            threads = json.load(f)["threads"]
+            stats = json.load(f)
+        threads = stats["threads"]
         self.expect(threads == 2, f"the 2-thread render ran on {threads} thread(s)")
         alpha = two[..., 3]
         print(f"  cvrender {t1:.2f} s (1 thread), {t2:.2f} s (2 threads), step "
@@ -220,7 +250,10 @@ class Checker:
         self.expect(one.tobytes() == two.tobytes(), "images with 1 and 2 threads differ")
         self.images[view.name] = two
         if view.exact is not None:
+            np.save(base + "_exact.npy", view.exact)
             self.compare("exact", two, view.exact, view.exact_bounds, view.ambiguous)
+            if view.defaults:
+                self.check_estimate(two, view.exact, view.ambiguous, stats)
         if view.same_as in self.images:
             self.compare(f"same as {view.same_as}", two, self.images[view.same_as],
                          view.same_bounds, view.ambiguous)

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Cell data, blanking and NaN on a box grid (cells of size 1), each seen down a tunnel of
 empty cells so that every ray through it must come out empty and every ray beside it
 covered:

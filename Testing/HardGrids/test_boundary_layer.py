@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Boundary layer: a box grid whose cells next to the wall y = 0 are 1e-4 times as thick as
 they are wide, growing geometrically away from it (aspect ratio 1e4 down to about 1).
 Point location must converge in such flat cells and the walk must cross hundreds of them

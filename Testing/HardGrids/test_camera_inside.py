@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Camera inside the grid (perspective): rays start inside a cell instead of entering
 through the boundary, so the first cell must be found without a boundary crossing. Three
 positions: inside a box grid, exactly on one of its grid points (shared by eight cells),

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Far from the origin: grids offset by 1e6 in x, y and z, with float or double points,
 each carrying the same field as float and as double scalars. At 1e6 a float has a
 resolution of 1/16 and a double of about 1e-10, so any step that forms absolute

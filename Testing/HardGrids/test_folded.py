@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Folded cells: one interior point of a box grid is pushed through the opposite face of
 its neighbouring cells, so the Jacobian of those cells changes sign and the cells around
 the point overlap. The region the grid covers is still the box and the field is linear in

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Rays grazing boundary faces. A perspective camera placed exactly in the plane of the top
 face of a box grid (the middle row of the odd-sized image runs along that face); a
 parallel camera looking along the faces, with pixel rows and columns lying in the face

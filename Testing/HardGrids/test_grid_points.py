@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Rays through grid points. A rectilinear grid with integer coordinates and cameras whose
 rays run exactly (up to the rounding of the pixel-centre formula) along grid lines and
 through grid points: an axial parallel view with 1/8-unit pixels, so that every 8th ray

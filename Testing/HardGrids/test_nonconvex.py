@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Non-convex grid: a C-shaped sector of a hollow cylinder (288 degrees, the gap facing +x),
 so rays leave the grid and enter it again, through the hollow, the gap or both arms. Every
 stretch inside must be sampled: a renderer that stops at the first exit, or walks across

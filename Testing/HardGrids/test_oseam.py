@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """O-grid (hollow cylinder) with a periodic seam. The faces i = 0 and i = n-1 coincide,
 exactly or, in the "rounded" variant, only up to the rounding of cos/sin(2 pi) (up to
 1e-15). The seam is a pair of boundary faces of the structured grid but no boundary of the

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Collapsed poles: a spherical shell whose layers j = 0 and j = n-1 collapse to points on
 the z axis, so every cell touching a pole has a zero Jacobian along a whole face (and the
 azimuthal seam i = 0 / i = n-1 meets both poles). The axial views send the middle pixel's

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Random grids and scenes, for what the hand-made cases did not think of.
 
 Each scene is drawn from a seed: a box of 2-12 points per side with uniform or

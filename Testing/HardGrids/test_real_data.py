@@ -1,9 +1,11 @@
-"""The real curvilinear datasets (CURVILINEAR_SHARED_DATA, PLOT3D, density): bluntfin (the
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
+"""The real curvilinear datasets (Data/Real, PLOT3D, density): bluntfin (the
 fin cut out of the domain, so rays leave and re-enter; a collapsed edge along the fin-plate
 junction; cell volumes varying by 3e8) and combustor (an annular sector with two folded
 cells near k = 0, i = 39). There is no exact image here, so cvreference is the judge;
 cameras frame the whole grid from its bounding box, transfer functions span the density
-range. Skipped (125) when the data folder is missing.
+range.
 
 usage: test_real_data.py bluntfin|combustor
 """
@@ -15,10 +17,10 @@ import plot3d_data  # Testing/Python, on the path harness sets
 
 variant = sys.argv[1]
 _, _, low, high = plot3d_data.DATASETS[variant]
-xyz, q = plot3d_data.files(variant, harness.SHARED_DATA)
+xyz, q = plot3d_data.files(variant)
 if not (os.path.isfile(xyz) and os.path.isfile(q)):
-    print(f"{variant}: no data in {os.path.dirname(xyz)!r} (CURVILINEAR_SHARED_DATA): skipped")
-    sys.exit(harness.SKIP)
+    print(f"FAIL: {variant}: no {xyz} or {q}")
+    sys.exit(1)
 
 case = f"real_{variant}"
 folder = harness.case_folder(case)
@@ -36,7 +38,7 @@ for name, direction, up, transfer in (
         ("oblique_holes", [1.0, -1.2, 0.9], [0.0, 0.0, 1.0], holes_transfer),
         ("oblique_field", [1.0, -1.2, 0.9], [0.0, 0.0, 1.0], field_transfer),
         ("other_side_field", [-0.8, 1.0, -0.6], [0.0, 0.0, 1.0], field_transfer)):
-    scene = harness.plot3d_scene(xyz, q, plot3d_data.camera(centre, radius, direction, up), (96, 96),
-                                 transfer)
+    scene = harness.plot3d_scene(xyz, q, plot3d_data.camera(centre, radius, direction, up),
+                                 (96, 96), transfer)
     views.append(harness.View(name, scene, sample_distance=radius / 1000))  # as cvreference's
 harness.run_case(case, folder, views, reference_views=("oblique_holes", "other_side_field"))

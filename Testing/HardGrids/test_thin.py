@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """A grid one cell thick (nk = 2): a flat slab and a bent sheet (half a cylinder shell).
 Every ray crosses a single layer of cells, entering and leaving through faces of the same
 cell, and the edge-on views run rays for a long way inside that one layer: the first

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Twisted cells: a square column whose k-th layer is turned by 6 degrees more than the one
 below (72 degrees in all), so every cell is a non-planar hexahedron and the side faces are
 bilinear patches, not planes. Boundary crossings must follow the patches (a ray through

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Unit tests of the ray-casting core. None needs a display; none has a baseline image:
 # each compares with an analytic result or with another render of the same scene.
 vtk_add_test_cxx(vtkCurvilinearVolumeRayCastCxxTests tests

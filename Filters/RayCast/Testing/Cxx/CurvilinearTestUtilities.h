@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Small builders shared by the ray-casting core's unit tests: grids from a point
 // function, scalar arrays from a field function, transfer functions, cameras, and image
 // comparisons. Test code only.
@@ -30,8 +32,8 @@ namespace curvilinear_test
 using Point = std::array<double, 3>;
 
 /// A structured grid whose point (i, j, k) is at position(i, j, k).
-inline vtkSmartPointer<vtkStructuredGrid> MakeGrid(
-  int nx, int ny, int nz, const std::function<Point(int, int, int)>& position, bool doublePoints = true)
+inline vtkSmartPointer<vtkStructuredGrid> MakeGrid(int nx, int ny, int nz,
+  const std::function<Point(int, int, int)>& position, bool doublePoints = true)
 {
   auto grid = vtkSmartPointer<vtkStructuredGrid>::New();
   grid->SetDimensions(nx, ny, nz);
@@ -79,7 +81,8 @@ inline void AddPointField(vtkStructuredGrid* grid, const std::string& name,
 }
 
 /// Piecewise linear transfer functions from rows {scalar, r, g, b} and {scalar, a}.
-inline vtkSmartPointer<vtkVolumeProperty> MakeProperty(const std::vector<std::array<double, 4>>& color,
+inline vtkSmartPointer<vtkVolumeProperty> MakeProperty(
+  const std::vector<std::array<double, 4>>& color,
   const std::vector<std::array<double, 2>>& opacity, double unitDistance)
 {
   vtkNew<vtkColorTransferFunction> ctf;
@@ -99,9 +102,8 @@ inline vtkSmartPointer<vtkVolumeProperty> MakeProperty(const std::vector<std::ar
   return property;
 }
 
-inline vtkSmartPointer<vtkCamera> MakeCamera(
-  const Point& position, const Point& focal, const Point& up, double viewAngle, bool parallel = false,
-  double parallelScale = 1.0)
+inline vtkSmartPointer<vtkCamera> MakeCamera(const Point& position, const Point& focal,
+  const Point& up, double viewAngle, bool parallel = false, double parallelScale = 1.0)
 {
   auto camera = vtkSmartPointer<vtkCamera>::New();
   camera->SetPosition(position.data());
@@ -122,11 +124,13 @@ inline std::vector<float> RenderImage(vtkCurvilinearRayCaster* caster)
     return {};
   }
   vtkFloatArray* image = caster->GetImage();
-  return std::vector<float>(image->GetPointer(0), image->GetPointer(0) + image->GetNumberOfValues());
+  return std::vector<float>(
+    image->GetPointer(0), image->GetPointer(0) + image->GetNumberOfValues());
 }
 
 /// Root mean square and largest difference between two images of equal size.
-inline void Compare(const std::vector<float>& a, const std::vector<float>& b, double& rmse, double& largest)
+inline void Compare(
+  const std::vector<float>& a, const std::vector<float>& b, double& rmse, double& largest)
 {
   double sum = 0.0;
   largest = 0.0;

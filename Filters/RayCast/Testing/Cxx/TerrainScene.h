@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The example terrain-plume scene (Data/terrain_plume.json) built in C++ for the core's
 // tests: grid from vtkTerrainPlumeSource, the scene's camera and transfer functions.
 #ifndef TerrainScene_h
@@ -22,9 +24,10 @@ struct TerrainScene
       doublePoints ? vtkAlgorithm::DOUBLE_PRECISION : vtkAlgorithm::SINGLE_PRECISION);
     source->Update();
     this->Grid = source->GetOutput();
-    this->Property = MakeProperty({ { 0.0, 0.1, 0.2, 0.7 }, { 0.1, 0.0, 0.6, 0.9 }, { 0.35, 0.3, 0.9, 0.3 },
-                                    { 0.6, 1.0, 0.85, 0.1 }, { 1.0, 0.9, 0.15, 0.05 } },
-      { { 0.0, 0.0 }, { 0.02, 0.0 }, { 0.15, 0.15 }, { 0.5, 0.4 }, { 1.0, 0.8 } }, 100.0);
+    this->Property =
+      MakeProperty({ { 0.0, 0.1, 0.2, 0.7 }, { 0.1, 0.0, 0.6, 0.9 }, { 0.35, 0.3, 0.9, 0.3 },
+                     { 0.6, 1.0, 0.85, 0.1 }, { 1.0, 0.9, 0.15, 0.05 } },
+        { { 0.0, 0.0 }, { 0.02, 0.0 }, { 0.15, 0.15 }, { 0.5, 0.4 }, { 1.0, 0.8 } }, 100.0);
     this->Property->SetAmbient(0.2);
     this->Property->SetDiffuse(0.7);
     this->Property->SetSpecular(0.1);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Several grids rendered together. Three boxes in a row along x, given in shuffled order
 // and each with its own constant field and colour, seen head-on along +x and along -x:
 // every pixel must be the analytic front-to-back composite of the three slabs in depth
@@ -8,6 +10,7 @@
 // shared face, none twice.
 #include "TerrainScene.h"
 
+#include "vtkCurvilinearSystem.h"
 #include "vtkExtractGrid.h"
 #include "vtkIdTypeArray.h"
 #include "vtkMultiBlockDataSet.h"
@@ -21,11 +24,13 @@ const double Opacity[3] = { 0.5, 0.3, 0.6 };
 /// Box x in [x0, x0 + 1], y, z in [0, 1], with field value `value` everywhere.
 vtkSmartPointer<vtkStructuredGrid> Slab(double x0, double value)
 {
-  auto grid = MakeGrid(5, 4, 4, [x0](int i, int j, int k) {
-    // Interior points moved, faces planar: still exactly the box.
-    const double bump = (i % 4 && j % 3 && k % 3) ? 0.05 : 0.0;
-    return Point{ x0 + i / 4.0 + bump, j / 3.0 - bump, k / 3.0 + bump };
-  });
+  auto grid = MakeGrid(5, 4, 4,
+    [x0](int i, int j, int k)
+    {
+      // Interior points moved, faces planar: still exactly the box.
+      const double bump = (i % 4 && j % 3 && k % 3) ? 0.05 : 0.0;
+      return Point{ x0 + i / 4.0 + bump, j / 3.0 - bump, k / 3.0 + bump };
+    });
   AddPointField(grid, "value", [value](const Point&) { return value; });
   return grid;
 }
@@ -52,7 +57,8 @@ std::array<double, 4> Expected(const std::vector<int>& order)
   return result;
 }
 
-bool CheckOrder(vtkCurvilinearRayCaster* caster, vtkCamera* camera, const std::vector<int>& order, const char* name)
+bool CheckOrder(vtkCurvilinearRayCaster* caster, vtkCamera* camera, const std::vector<int>& order,
+  const char* name)
 {
   caster->SetCamera(camera);
   const std::vector<float> image = RenderImage(caster);
@@ -66,13 +72,14 @@ bool CheckOrder(vtkCurvilinearRayCaster* caster, vtkCamera* camera, const std::v
     }
   }
   std::cout << name << ": largest difference from the analytic composite " << worst << "\n";
-  return Expect(!image.empty() && worst < 1e-5, std::string(name) + ": slabs composited in depth order");
+  return Expect(
+    !image.empty() && worst < 1e-5, std::string(name) + ": slabs composited in depth order");
 }
 } // namespace
 
 int TestCurvilinearBlocks(int, char*[])
 {
-  vtkCurvilinearRayCaster::UseThreadedBackend();
+  vtkCurvilinearSystem::UseThreadedBackend();
   bool ok = true;
   auto red = Slab(0.0, 0.0), green = Slab(1.0, 1.0), blue = Slab(2.0, 2.0);
   vtkNew<vtkMultiBlockDataSet> slabs;
@@ -96,7 +103,8 @@ int TestCurvilinearBlocks(int, char*[])
   // Fragments from three separate casters, composited, equal the joint render.
   caster->SetCamera(alongX);
   const std::vector<float> joint = RenderImage(caster);
-  for (int blend : { vtkCurvilinearRayCaster::COMPOSITE_BLEND, vtkCurvilinearRayCaster::MAXIMUM_INTENSITY_BLEND })
+  for (int blend :
+    { vtkCurvilinearRayCaster::COMPOSITE_BLEND, vtkCurvilinearRayCaster::MAXIMUM_INTENSITY_BLEND })
   {
     caster->SetBlendMode(blend);
     const std::vector<float> together = RenderImage(caster);
@@ -121,8 +129,8 @@ int TestCurvilinearBlocks(int, char*[])
     }
     ok &= Expect(caster->CompositeFragments(offsets, fragments), "fragments composite");
     vtkFloatArray* composited = caster->GetImage();
-    const std::vector<float> fromFragments(composited->GetPointer(0),
-      composited->GetPointer(0) + composited->GetNumberOfValues());
+    const std::vector<float> fromFragments(
+      composited->GetPointer(0), composited->GetPointer(0) + composited->GetNumberOfValues());
     double rmse, largest;
     Compare(fromFragments, together, rmse, largest);
     std::cout << (blend ? "maximum" : "composite") << ": fragments of three casters against one "
@@ -163,6 +171,7 @@ int TestCurvilinearBlocks(int, char*[])
   // The blocks cut each stretch of ray at their shared faces, which moves the samples a
   // little (the step is 4 m, cells 13 m and more); sampling anything twice or missing a
   // slice would show as 1/255 and more.
-  ok &= Expect(rmse < 0.05 / 255 && largest < 0.5 / 255, "blocks sharing faces render like the whole grid");
+  ok &= Expect(
+    rmse < 0.05 / 255 && largest < 0.5 / 255, "blocks sharing faces render like the whole grid");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

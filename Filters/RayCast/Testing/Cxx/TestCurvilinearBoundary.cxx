@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Unit tests of where a ray is inside the grid: the ray/bilinear-patch test (orientation,
 // two crossings of a saddle, rays through shared edges and vertices), the turning of
 // crossings into intervals (seams, duplicates, grazing rays, rays starting inside), and,
@@ -44,7 +46,8 @@ bool TestPatch()
   const int twice = IntersectPatch(Vec3(-0.5, -0.5, 0.3), diagonal, saddle, t, facing);
   const double first = std::min(t[0], t[1]), second = std::max(t[0], t[1]);
   ok &= Expect(twice == 2 && facing[0] != facing[1] &&
-      std::fabs(first - 0.75 * std::sqrt(2.0)) < 1e-12 && std::fabs(second - 1.25 * std::sqrt(2.0)) < 1e-12,
+      std::fabs(first - 0.75 * std::sqrt(2.0)) < 1e-12 &&
+      std::fabs(second - 1.25 * std::sqrt(2.0)) < 1e-12,
     "a line crosses a saddle twice, once each way, where it should");
 
   // A 2 x 2 patch of quads, bent at its centre vertex. Rays through its interior edges
@@ -68,8 +71,8 @@ bool TestPatch()
     const Vec3 target = (n % 5 == 0) ? centre : centre + s * (other - centre);
     // Steeper than the patches' slopes (at most 0.3), so the ray crosses them rather than
     // touching the peak from outside.
-    const Vec3 direction = Normalized(Vec3(random->GetNextRangeValue(-0.4, 0.4),
-      random->GetNextRangeValue(-0.4, 0.4), -1.0));
+    const Vec3 direction = Normalized(
+      Vec3(random->GetNextRangeValue(-0.4, 0.4), random->GetNextRangeValue(-0.4, 0.4), -1.0));
     const Vec3 origin = target - 3.0 * direction;
     bool hit = false;
     for (int j = 0; j < 2; ++j)
@@ -82,7 +85,8 @@ bool TestPatch()
     }
     misses += !hit;
   }
-  ok &= Expect(misses == 0, "no ray slips through a shared edge or vertex (" + std::to_string(misses) + " did)");
+  ok &= Expect(misses == 0,
+    "no ray slips through a shared edge or vertex (" + std::to_string(misses) + " did)");
   return ok;
 }
 
@@ -90,7 +94,8 @@ bool TestIntervals()
 {
   bool ok = true;
   std::vector<RayInterval> intervals;
-  auto build = [&](std::vector<BoundaryHit> hits, double tNear = 0.0) {
+  auto build = [&](std::vector<BoundaryHit> hits, double tNear = 0.0)
+  {
     BuildIntervals(hits, tNear, HUGE_VAL, 1e-9, intervals);
     return intervals;
   };
@@ -110,8 +115,8 @@ bool TestIntervals()
   build({ { 0.8, true, 1 }, { 0.8, false, 1 } });
   ok &= Expect(intervals.empty(), "a ray grazing an edge is inside nowhere");
   build({ { 1.0, false, 1 }, { 2.0, true, 4 }, { 3.0, false, 4 } }, 0.25);
-  ok &= Expect(intervals.size() == 2 && same(intervals[0].T0, 0.25) && intervals[0].EntryCell == -1 &&
-      same(intervals[1].T0, 2.0),
+  ok &= Expect(intervals.size() == 2 && same(intervals[0].T0, 0.25) &&
+      intervals[0].EntryCell == -1 && same(intervals[1].T0, 2.0),
     "a ray starting inside has a first stretch from its start, then re-enters");
   build({ { -1.0, true, 1 }, { 0.5, false, 1 } }, 0.0);
   ok &= Expect(intervals.size() == 1 && same(intervals[0].T0, 0.0) && same(intervals[0].T1, 0.5),
@@ -213,8 +218,8 @@ bool CheckIntervals(const TestGrid& grid, const Vec3& lo, const Vec3& hi, int mi
   const double size = Norm(hi - lo);
   for (int n = 0; n < 200; ++n)
   {
-    const Vec3 target(random->GetNextRangeValue(lo[0], hi[0]), random->GetNextRangeValue(lo[1], hi[1]),
-      random->GetNextRangeValue(lo[2], hi[2]));
+    const Vec3 target(random->GetNextRangeValue(lo[0], hi[0]),
+      random->GetNextRangeValue(lo[1], hi[1]), random->GetNextRangeValue(lo[2], hi[2]));
     const Vec3 direction = Normalized(Vec3(random->GetNextRangeValue(-1, 1),
       random->GetNextRangeValue(-1, 1), random->GetNextRangeValue(-0.5, 0.5)));
     const Vec3 origin = target - size * direction;
@@ -259,7 +264,8 @@ bool CheckIntervals(const TestGrid& grid, const Vec3& lo, const Vec3& hi, int mi
 Vec3 TwistedColumn(int i, int j, int k)
 {
   const double angle = k * 6.0 * vtkMath::Pi() / 180.0, x = i - 1.5, y = j - 1.5;
-  return Vec3(x * std::cos(angle) - y * std::sin(angle), x * std::sin(angle) + y * std::cos(angle), 0.5 * k);
+  return Vec3(
+    x * std::cos(angle) - y * std::sin(angle), x * std::sin(angle) + y * std::cos(angle), 0.5 * k);
 }
 
 bool TestGrids()
@@ -268,21 +274,30 @@ bool TestGrids()
   // Three quarters of an annulus (a C shape), radii 1..2, odd layers displaced, so rays
   // leave and re-enter and faces are non-planar.
   const int annulus[3] = { 25, 5, 5 };
-  ok &= CheckIntervals(TestGrid(annulus, [](int i, int j, int k) {
-    const double angle = 1.5 * vtkMath::Pi() * i / 24.0;
-    const double r = 1.0 + j / 4.0 + 0.05 * std::sin(3.0 * angle) * (j % 2);
-    return Vec3(r * std::cos(angle), r * std::sin(angle), k / 4.0 + 0.05 * (k % 2) * std::cos(angle));
-  }), Vec3(-2, -2, 0.1), Vec3(2, 2, 0.9), 10, "C-shaped grid");
+  ok &= CheckIntervals(TestGrid(annulus,
+                         [](int i, int j, int k)
+                         {
+                           const double angle = 1.5 * vtkMath::Pi() * i / 24.0;
+                           const double r = 1.0 + j / 4.0 + 0.05 * std::sin(3.0 * angle) * (j % 2);
+                           return Vec3(r * std::cos(angle), r * std::sin(angle),
+                             k / 4.0 + 0.05 * (k % 2) * std::cos(angle));
+                         }),
+    Vec3(-2, -2, 0.1), Vec3(2, 2, 0.9), 10, "C-shaped grid");
   // One cell whose top is turned 40 degrees: strongly twisted side faces.
   const int cell[3] = { 2, 2, 2 };
-  ok &= CheckIntervals(TestGrid(cell, [](int i, int j, int k) {
-    const double angle = k * 40.0 * vtkMath::Pi() / 180.0, x = 4.0 * i - 2.0, y = 4.0 * j - 2.0;
-    return Vec3(x * std::cos(angle) - y * std::sin(angle), x * std::sin(angle) + y * std::cos(angle), 0.5 * k);
-  }), Vec3(-2, -2, 0), Vec3(2, 2, 0.5), 0, "twisted cell");
+  ok &= CheckIntervals(TestGrid(cell,
+                         [](int i, int j, int k)
+                         {
+                           const double angle = k * 40.0 * vtkMath::Pi() / 180.0, x = 4.0 * i - 2.0,
+                                        y = 4.0 * j - 2.0;
+                           return Vec3(x * std::cos(angle) - y * std::sin(angle),
+                             x * std::sin(angle) + y * std::cos(angle), 0.5 * k);
+                         }),
+    Vec3(-2, -2, 0), Vec3(2, 2, 0.5), 0, "twisted cell");
   // A column whose layers turn 6 degrees more each.
   const int column[3] = { 4, 4, 8 };
-  ok &= CheckIntervals(TestGrid(column, TwistedColumn), Vec3(-1.5, -1.5, 0), Vec3(1.5, 1.5, 3.5), 0,
-    "twisted column");
+  ok &= CheckIntervals(
+    TestGrid(column, TwistedColumn), Vec3(-1.5, -1.5, 0), Vec3(1.5, 1.5, 3.5), 0, "twisted column");
   return ok;
 }
 
@@ -303,7 +318,7 @@ bool TestGlobalSearch()
   Bricks bricks;
   bricks.BuildGeometry(twisted.View);
   LocatorCounters counters;
-  Locator locator(twisted.View, bricks, LocatorStrategy::CellWalk, counters);
+  Locator locator(twisted.View, bricks, vtkCurvilinearRayCaster::CELL_WALK, counters);
   vtkNew<vtkMinimalStandardRandomSequence> random;
   random->SetSeed(5);
   int found = 0;
@@ -328,21 +343,24 @@ bool TestGlobalSearch()
   const int layer[3] = { 3, 3, 2 };
   const TestGrid flat(layer, [](int i, int j, int) { return Vec3(i, j, i + j); });
   const int single[3] = { 2, 2, 2 };
-  const TestGrid needle(single, [](int i, int j, int k) {
-    const double t = (i + 2 * j + 4 * k) / 7.0;
-    return Vec3(t, t + 1e-3 * i, t + 1e-3 * j);
-  });
+  const TestGrid needle(single,
+    [](int i, int j, int k)
+    {
+      const double t = (i + 2 * j + 4 * k) / 7.0;
+      return Vec3(t, t + 1e-3 * i, t + 1e-3 * j);
+    });
   for (const TestGrid* grid : { &flat, &needle })
   {
     Bricks gridBricks;
     gridBricks.BuildGeometry(grid->View);
     LocatorCounters work;
-    Locator search(grid->View, gridBricks, LocatorStrategy::CellWalk, work);
+    Locator search(grid->View, gridBricks, vtkCurvilinearRayCaster::CELL_WALK, work);
     const double extent = grid == &flat ? 2.0 : 1.0;
     int located = 0;
     for (int n = 0; n < 500; ++n)
     {
-      const double x = random->GetNextRangeValue(0, extent), y = random->GetNextRangeValue(0, extent);
+      const double x = random->GetNextRangeValue(0, extent),
+                   y = random->GetNextRangeValue(0, extent);
       const Vec3 p = grid == &flat ? Vec3(x, y, x + y + (n % 2 ? 0.3 : -0.3))
                                    : Vec3(x, y, random->GetNextRangeValue(0, 1));
       search.Restart(-1);

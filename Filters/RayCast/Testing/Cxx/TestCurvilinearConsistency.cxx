@@ -1,17 +1,21 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Renders that must agree: any number of threads (bitwise), empty-space skipping on or off
-// (bitwise: skipped samples contribute exactly nothing), every locator strategy (same
-// samples, so the same image to rounding), the grid moved 1e6 away from the origin with
-// the camera, float or double scalars; and the cache between frames: an unchanged frame
-// is not recomputed, a changed transfer function or camera is.
+// (bitwise: skipped cells contribute exactly nothing), the report's locator strategies (same
+// samples, so the same image to rounding; the cell walk within their error), the grid moved 1e6
+// away from the origin with the camera, float or double scalars; and the cache between frames: an
+// unchanged frame is not recomputed, a changed transfer function or camera is.
 #include "TerrainScene.h"
 
+#include "vtkCurvilinearSystem.h"
 #include "vtkSMPTools.h"
 
 using namespace curvilinear_test;
 
 namespace
 {
-bool Agree(const std::vector<float>& a, const std::vector<float>& b, double bound, const std::string& what)
+bool Agree(
+  const std::vector<float>& a, const std::vector<float>& b, double bound, const std::string& what)
 {
   double rmse, largest;
   Compare(a, b, rmse, largest);
@@ -22,7 +26,7 @@ bool Agree(const std::vector<float>& a, const std::vector<float>& b, double boun
 
 int TestCurvilinearConsistency(int, char*[])
 {
-  vtkCurvilinearRayCaster::UseThreadedBackend();
+  vtkCurvilinearSystem::UseThreadedBackend();
   bool ok = true;
   TerrainScene scene;
   scene.Property->ShadeOn();
@@ -31,14 +35,18 @@ int TestCurvilinearConsistency(int, char*[])
   const std::vector<float> image = RenderImage(caster);
 
   std::vector<float> oneThread, twoThreads;
-  vtkSMPTools::LocalScope(vtkSMPTools::Config{ 1, "STDThread", false }, [&]() {
-    caster->Modified();
-    oneThread = RenderImage(caster);
-  });
-  vtkSMPTools::LocalScope(vtkSMPTools::Config{ 2, "STDThread", false }, [&]() {
-    caster->Modified();
-    twoThreads = RenderImage(caster);
-  });
+  vtkSMPTools::LocalScope(vtkSMPTools::Config{ 1, "STDThread", false },
+    [&]()
+    {
+      caster->Modified();
+      oneThread = RenderImage(caster);
+    });
+  vtkSMPTools::LocalScope(vtkSMPTools::Config{ 2, "STDThread", false },
+    [&]()
+    {
+      caster->Modified();
+      twoThreads = RenderImage(caster);
+    });
   ok &= Agree(oneThread, twoThreads, 0.0, "1 and 2 threads give the same image");
   ok &= Agree(oneThread, image, 0.0, "default threads give the same image");
 
@@ -46,18 +54,20 @@ int TestCurvilinearConsistency(int, char*[])
   ok &= Agree(RenderImage(caster), image, 0.0, "skipping transparent bricks changes nothing");
   caster->EmptySpaceSkippingOn();
 
-  // Locators find the same cells; a sample within 1e-6 of a face may be given to either
-  // cell, which changes nothing but the gradient (discontinuous across faces), so they are
-  // compared unshaded.
+  // The report's locators sample at fixed steps and find the same cells: the same image to
+  // rounding (a sample within 1e-6 of a face may be given to either cell, which changes
+  // nothing but the gradient, discontinuous across faces, so they are compared unshaded).
+  // The cell walk integrates the same field: it agrees with them within their error.
   scene.Property->ShadeOff();
-  const std::vector<float> unshaded = RenderImage(caster);
+  const std::vector<float> walked = RenderImage(caster);
   caster->SetLocatorStrategy(vtkCurvilinearRayCaster::NEAREST_POINT_HEURISTIC);
-  ok &= Agree(RenderImage(caster), unshaded, 1e-6, "nearest-point heuristic locator");
+  const std::vector<float> heuristic = RenderImage(caster);
   const double step = caster->GetEffectiveSampleDistance();
+  ok &= Agree(heuristic, walked, 1e-2, "the cell walk against fixed steps");
   caster->SetLocatorStrategy(vtkCurvilinearRayCaster::NEAREST_POINT_FIXED_STEP);
   const std::vector<float> fixedStep = RenderImage(caster);
   const double smallStep = caster->GetEffectiveSampleDistance();
-  caster->SetLocatorStrategy(vtkCurvilinearRayCaster::CELL_WALK);
+  caster->SetLocatorStrategy(vtkCurvilinearRayCaster::NEAREST_POINT_HEURISTIC);
   caster->SetSampleDistance(smallStep);
   ok &= Expect(smallStep < step, "the fixed-step strategy uses a smaller step");
   ok &= Agree(RenderImage(caster), fixedStep, 1e-6, "fixed-step locator at its own step");

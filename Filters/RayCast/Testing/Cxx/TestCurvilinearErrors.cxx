@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Bad input gets a clear error naming the problem, never a crash or a silent image.
 #include "CurvilinearTestUtilities.h"
 
@@ -23,7 +25,10 @@ bool Fails(vtkCurvilinearRayCaster* caster, const std::string& expected)
 
 vtkSmartPointer<vtkStructuredGrid> Box(int nx, int ny, int nz)
 {
-  auto grid = MakeGrid(nx, ny, nz, [](int i, int j, int k) { return Point{ 1.0 * i, 1.0 * j, 1.0 * k }; });
+  auto grid = MakeGrid(nx, ny, nz,
+    [](int i, int j, int k) {
+      return Point{ 1.0 * i, 1.0 * j, 1.0 * k };
+    });
   AddPointField(grid, "f", [](const Point& p) { return p[0]; });
   return grid;
 }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // A field linear in x, y, z is reproduced exactly by trilinear interpolation on any grid
 // (the field and the geometry use the same weights), so every sample the ray caster takes
 // on a strongly distorted grid must carry the exact linear value. The field is chosen
@@ -24,20 +26,27 @@ double Field(const Point& p)
 bool Check(bool doublePoints, int blend)
 {
   const int n[3] = { 15, 12, 10 };
-  auto grid = MakeGrid(n[0], n[1], n[2], [&](int i, int j, int k) {
-    // Curved, sheared and stretched, but with a positive Jacobian everywhere.
-    const double u = i / (n[0] - 1.0), v = j / (n[1] - 1.0), w = k / (n[2] - 1.0);
-    const double r = 1.0 + 0.8 * u * u;
-    const double angle = 0.9 * v + 0.25 * w;
-    return Point{ r * std::cos(angle), r * std::sin(angle) + 0.2 * w, 0.6 * w * w + 0.1 * u + 0.15 * std::sin(3 * v) };
-  }, doublePoints);
+  auto grid = MakeGrid(
+    n[0], n[1], n[2],
+    [&](int i, int j, int k)
+    {
+      // Curved, sheared and stretched, but with a positive Jacobian everywhere.
+      const double u = i / (n[0] - 1.0), v = j / (n[1] - 1.0), w = k / (n[2] - 1.0);
+      const double r = 1.0 + 0.8 * u * u;
+      const double angle = 0.9 * v + 0.25 * w;
+      return Point{ r * std::cos(angle), r * std::sin(angle) + 0.2 * w,
+        0.6 * w * w + 0.1 * u + 0.15 * std::sin(3 * v) };
+    },
+    doublePoints);
   double range[2] = { HUGE_VAL, -HUGE_VAL };
-  AddPointField(grid, "linear", [&](const Point& p) {
-    const double f = Field(p);
-    range[0] = std::min(range[0], f);
-    range[1] = std::max(range[1], f);
-    return f;
-  });
+  AddPointField(grid, "linear",
+    [&](const Point& p)
+    {
+      const double f = Field(p);
+      range[0] = std::min(range[0], f);
+      range[1] = std::max(range[1], f);
+      return f;
+    });
   // Gray ramp over the field's range, opaque enough to see, constant opacity.
   auto property = MakeProperty({ { range[0], 0.0, 0.0, 0.0 }, { range[1], 1.0, 1.0, 1.0 } },
     { { range[0], 0.4 }, { range[1], 0.4 } }, 0.3);
@@ -98,15 +107,17 @@ bool Check(bool doublePoints, int blend)
             << " covered pixels, largest value error " << worst << "\n";
   // Float points round the geometry (1e-7 relative), float output rounds the colour.
   const double bound = doublePoints ? 2e-6 : 2e-5;
-  return Expect(covered > size * size / 5, "grid visible") && Expect(worst < bound, "linear field exact");
+  return Expect(covered > size * size / 5, "grid visible") &&
+    Expect(worst < bound, "linear field exact");
 }
 } // namespace
 
 int TestCurvilinearLinearField(int, char*[])
 {
   bool ok = true;
-  for (int blend : { vtkCurvilinearRayCaster::MAXIMUM_INTENSITY_BLEND,
-         vtkCurvilinearRayCaster::MINIMUM_INTENSITY_BLEND, vtkCurvilinearRayCaster::COMPOSITE_BLEND })
+  for (int blend :
+    { vtkCurvilinearRayCaster::MAXIMUM_INTENSITY_BLEND,
+      vtkCurvilinearRayCaster::MINIMUM_INTENSITY_BLEND, vtkCurvilinearRayCaster::COMPOSITE_BLEND })
   {
     ok &= Check(true, blend);
   }

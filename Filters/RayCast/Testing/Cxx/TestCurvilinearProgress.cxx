@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Long renders report progress (vtkCommand::ProgressEvent with the fraction done, rising
 // to 1) and can be aborted from an observer; an aborted frame is not kept, so the next
 // render is complete and equals an uninterrupted one. A frame of one very slow ray (so no
@@ -7,6 +9,7 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkCurvilinearSystem.h"
 
 #include <atomic>
 #include <chrono>
@@ -36,7 +39,7 @@ void OnProgress(vtkObject* caller, unsigned long, void* clientData, void* callDa
 
 int TestCurvilinearProgress(int, char*[])
 {
-  vtkCurvilinearRayCaster::UseThreadedBackend();
+  vtkCurvilinearSystem::UseThreadedBackend();
   bool ok = true;
   TerrainScene scene;
   vtkNew<vtkCurvilinearRayCaster> caster;
@@ -53,8 +56,8 @@ int TestCurvilinearProgress(int, char*[])
   {
     rising = rising && progress.Fractions[n] > progress.Fractions[n - 1];
   }
-  std::cout << progress.Fractions.size() << " progress events, last " <<
-    (progress.Fractions.empty() ? 0.0 : progress.Fractions.back()) << "\n";
+  std::cout << progress.Fractions.size() << " progress events, last "
+            << (progress.Fractions.empty() ? 0.0 : progress.Fractions.back()) << "\n";
   ok &= Expect(progress.Fractions.size() >= 10 && rising && progress.Fractions.back() == 1.0,
     "progress rises to 1 in at least ten steps");
 
@@ -81,13 +84,15 @@ int TestCurvilinearProgress(int, char*[])
   slow->SetVolumeProperty(MakeProperty({ { 0.0, 1.0, 1.0, 1.0 } }, { { 0.0, 0.0 } }, 100.0));
   std::atomic<bool> returned{ false };
   // Keeps asking, as a render clears the flag when it starts.
-  std::thread watchdog([&]() {
-    while (!returned)
+  std::thread watchdog(
+    [&]()
     {
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      slow->AbortRenderOn();
-    }
-  });
+      while (!returned)
+      {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        slow->AbortRenderOn();
+      }
+    });
   const bool slowRendered = slow->Render();
   returned = true;
   watchdog.join();

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // A constant field in a slab: every pixel's opacity must be 1 - exp(-sigma L), with L the
 // ray's length inside the slab and sigma = -ln(1 - a) / unitDistance. The slab's faces
 // are planar but its interior points are displaced, so the grid is truly curvilinear and
@@ -43,8 +45,8 @@ bool CheckView(vtkCurvilinearRayCaster* caster, vtkCamera* camera, int size, dou
     return false;
   }
   // Rays as scene-format.md defines them.
-  Point d, up, right, position = { camera->GetPosition()[0], camera->GetPosition()[1],
-                                 camera->GetPosition()[2] };
+  Point d, up, right,
+    position = { camera->GetPosition()[0], camera->GetPosition()[1], camera->GetPosition()[2] };
   camera->GetDirectionOfProjection(d.data());
   camera->OrthogonalizeViewUp();
   camera->GetViewUp(up.data());
@@ -69,8 +71,8 @@ bool CheckView(vtkCurvilinearRayCaster* caster, vtkCamera* camera, int size, dou
           direction[a] += tanHalf * (x * right[a] + y * up[a]);
         }
       }
-      const double norm = std::sqrt(direction[0] * direction[0] + direction[1] * direction[1] +
-        direction[2] * direction[2]);
+      const double norm = std::sqrt(
+        direction[0] * direction[0] + direction[1] * direction[1] + direction[2] * direction[2]);
       for (double& c : direction)
       {
         c /= norm;
@@ -96,20 +98,23 @@ bool CheckView(vtkCurvilinearRayCaster* caster, vtkCamera* camera, int size, dou
 int TestCurvilinearSlab(int, char*[])
 {
   const int n[3] = { 13, 11, 7 };
-  auto grid = MakeGrid(n[0], n[1], n[2], [&](int i, int j, int k) {
-    const double u = static_cast<double>(i) / (n[0] - 1), v = static_cast<double>(j) / (n[1] - 1),
-                 w = static_cast<double>(k) / (n[2] - 1);
-    // Displacements vanish on the faces, which therefore stay planar.
-    const double bump = std::sin(vtkMath::Pi() * u) * std::sin(vtkMath::Pi() * v) *
-      std::sin(vtkMath::Pi() * w);
-    return Point{ Half * (2 * u - 1) + 0.15 * bump, Half * (2 * v - 1) - 0.1 * bump,
-      Thickness * w + 0.12 * bump * std::cos(3 * u) };
-  });
+  auto grid = MakeGrid(n[0], n[1], n[2],
+    [&](int i, int j, int k)
+    {
+      const double u = static_cast<double>(i) / (n[0] - 1), v = static_cast<double>(j) / (n[1] - 1),
+                   w = static_cast<double>(k) / (n[2] - 1);
+      // Displacements vanish on the faces, which therefore stay planar.
+      const double bump =
+        std::sin(vtkMath::Pi() * u) * std::sin(vtkMath::Pi() * v) * std::sin(vtkMath::Pi() * w);
+      return Point{ Half * (2 * u - 1) + 0.15 * bump, Half * (2 * v - 1) - 0.1 * bump,
+        Thickness * w + 0.12 * bump * std::cos(3 * u) };
+    });
   AddPointField(grid, "constant", [](const Point&) { return 0.5; });
   const double a = 0.3, unit = 0.2;
   const std::array<double, 3> color = { 1.0, 0.5, 0.25 };
-  auto property = MakeProperty({ { 0.0, color[0], color[1], color[2] }, { 1.0, color[0], color[1], color[2] } },
-    { { 0.0, a }, { 1.0, a } }, unit);
+  auto property =
+    MakeProperty({ { 0.0, color[0], color[1], color[2] }, { 1.0, color[0], color[1], color[2] } },
+      { { 0.0, a }, { 1.0, a } }, unit);
   const double sigma = -std::log(1.0 - a) / unit;
 
   vtkNew<vtkCurvilinearRayCaster> caster;
@@ -118,7 +123,8 @@ int TestCurvilinearSlab(int, char*[])
   caster->SetSampleDistance(0.037);
 
   bool ok = true;
-  auto headOn = MakeCamera({ 0.0, 0.0, 4.0 }, { 0.0, 0.0, 0.0 }, { 0.0, 1.0, 0.0 }, 30.0, true, 0.8);
+  auto headOn =
+    MakeCamera({ 0.0, 0.0, 4.0 }, { 0.0, 0.0, 0.0 }, { 0.0, 1.0, 0.0 }, 30.0, true, 0.8);
   ok &= CheckView(caster, headOn, 48, sigma, color, "parallel, head-on");
   auto oblique = MakeCamera({ 1.7, -2.1, 2.4 }, { 0.0, 0.1, 0.2 }, { 0.0, 0.0, 1.0 }, 45.0);
   ok &= CheckView(caster, oblique, 64, sigma, color, "perspective, oblique");

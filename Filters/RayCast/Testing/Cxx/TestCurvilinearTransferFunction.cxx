@@ -1,22 +1,28 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Unit tests of the copy of VTK's colour transfer functions into the caster's evaluator:
 // in every colour space (with a midpoint and sharpness edit) the copy follows VTK's own
 // table; CIEDE2000 functions with nearly equal neighbouring colours, on which VTK's path
 // search takes 0.13 s per value, are copied in a bounded time and stay within the tolerance
 // that the copy documents, discretized too (without VTK's table build, 21 s for the close
 // colours here); the CIEDE2000 cases VTK cannot evaluate safely are refused by name
-// (Testing/Fuzz/README.md, finding 22).
+// (Testing/Fuzz/README.md, finding 22). A sampled copy keeps its source's control points
+// as its breaks, and pre-integration cuts pieces only there, not at every sample.
 #include "CurvilinearTestUtilities.h"
+#include "vtkCurvilinearPreintegration.h"
 #include "vtkCurvilinearTransferFunction.h"
 
 #include "vtkColorTransferFunction.h"
 #include "vtkDiscretizableColorTransferFunction.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
 
 #include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <string>
+#include <vector>
 
 using namespace vtkCurvilinear;
 
@@ -103,8 +109,49 @@ bool TestColorSpaces()
     // path moves in small jumps between the colours of its sampled grid, which linear
     // interpolation between two samples smooths by less than one 8-bit level.
     const double tolerance = space == VTK_CTF_LAB_CIEDE2000 ? 1.0 / 255.0 : 2e-3;
-    ok &= Expect(error.empty() && difference < tolerance, std::string(names[space]) + " follows VTK");
+    ok &=
+      Expect(error.empty() && difference < tolerance, std::string(names[space]) + " follows VTK");
+    const std::vector<double> controlPoints = { 0.0, 0.4, 1.0 };
+    ok &= Expect(copy.Color.Breaks() == controlPoints,
+      std::string(names[space]) + ": the breaks are the control points");
   }
+  return ok;
+}
+
+/// Pre-integration of a sampled colour map and a sharpness-edited opacity: the segments
+/// that pieces are judged smooth in lie between the control points, not the 4096 samples.
+bool TestBreaks()
+{
+  vtkNew<vtkColorTransferFunction> color;
+  color->SetColorSpace(VTK_CTF_DIVERGING);
+  color->AddRGBPoint(0.0, 0.23, 0.3, 0.75);
+  color->AddRGBPoint(0.5, 0.87, 0.87, 0.87);
+  color->AddRGBPoint(1.0, 0.7, 0.02, 0.15);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(0.3, 0.5, 0.5, 0.8);
+  opacity->AddPoint(1.0, 0.1);
+  TransferFunction transfer;
+  bool ok = Expect(transfer.SetColor(color).empty() && transfer.SetOpacity(opacity).empty(),
+    "a diverging colour map and an edited opacity are accepted");
+  ok &= Expect(transfer.Color.NodePositions().size() > 1000 &&
+      transfer.Opacity.NodePositions().size() > 1000,
+    "both are sampled");
+  Preintegration table;
+  table.Build(transfer, 1.0);
+  // Breaks 0, 0.3, 0.5, 1: segments 0, 1, 2 between them.
+  const double scalars[] = { 0.1, 0.29, 0.31, 0.49, 0.51, 0.99 };
+  const int segments[] = { 0, 0, 1, 1, 2, 2 };
+  for (int n = 0; n < 6; ++n)
+  {
+    const int segment = table.At(scalars[n]).Segment;
+    ok &= Expect(segment == segments[n],
+      "scalar " + std::to_string(scalars[n]) + " is in segment " + std::to_string(segment) +
+        ", expected " + std::to_string(segments[n]));
+  }
+  ok &= Expect(table.BreakPosition(Preintegration::MiddleBreak(0, 2)) == 0.5 &&
+      table.BreakPosition(Preintegration::MiddleBreak(0, 1)) == 0.3,
+    "the middle break between segments");
   return ok;
 }
 
@@ -229,5 +276,6 @@ int TestCurvilinearTransferFunction(int, char*[])
 {
   bool ok = TestColorSpaces();
   ok &= TestCIEDE2000();
+  ok &= TestBreaks();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
