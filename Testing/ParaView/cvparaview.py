@@ -1,9 +1,11 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Shared pieces of the ParaView tests of the Curvilinear Volume plugin (pvpython, pvbatch
 and the paraview GUI import this): the plugin, the scenes (the example terrain plume and
 the PLOT3D datasets, as scene-format dictionaries), ParaView sources that hand each MPI
 rank its own blocks, a render view set up from a scene, and image comparisons. Test code
 only. Environment (set by CMake): CURVILINEAR_PLUGIN, CURVILINEAR_SOURCE,
-CURVILINEAR_SHARED_DATA, CVRENDER, PYTHONPATH with the build's python folder.
+CVRENDER, PYTHONPATH with the build's python folder.
 """
 import json
 import os
@@ -20,7 +22,6 @@ import plot3d_data  # noqa: E402  (the real datasets and their view, shared with
 SKIP = 125
 PLUGIN = os.environ.get("CURVILINEAR_PLUGIN", "")
 SOURCE = os.environ.get("CURVILINEAR_SOURCE", "")
-SHARED_DATA = os.environ.get("CURVILINEAR_SHARED_DATA", "")
 CVRENDER = os.environ.get("CVRENDER", "")
 BASELINES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "Data", "Baseline")
 TYPE = "Curvilinear Volume"
@@ -79,10 +80,9 @@ def terrain_scene():
 
 
 def plot3d_files(name):
-    """(xyz, q) of a PLOT3D dataset; skips the test when they are missing."""
-    xyz, q = plot3d_data.files(name, SHARED_DATA)
-    if not (os.path.isfile(xyz) and os.path.isfile(q)):
-        skip(f"{name}: no data in {os.path.dirname(xyz)!r} (CURVILINEAR_SHARED_DATA)")
+    """(xyz, q) of a PLOT3D dataset of the repository (Data/Real)."""
+    xyz, q = plot3d_data.files(name)
+    check(os.path.isfile(xyz) and os.path.isfile(q), f"{name}: no {xyz} or {q}")
     return xyz, q
 
 
@@ -164,7 +164,8 @@ for b in range(blocks):
 # The same grid as one vtkStructuredGrid that ParaView's pipeline splits into extents, one
 # per rank (the way a parallel structured reader is split).
 _EXTENT_INFORMATION = r"""
-from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm, vtkStreamingDemandDrivenPipeline as sddp
+from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as sddp
 info = self.GetOutputInformation(0)
 dims = {dims}
 info.Set(sddp.WHOLE_EXTENT(), 0, dims[0] - 1, 0, dims[1] - 1, 0, dims[2] - 1)
@@ -321,17 +322,25 @@ def cvrender(scene, size):
     return rgba[:, :, :3] + (1.0 - rgba[:, :, 3:4]) * background
 
 
-def compare_baseline(image, name, max_levels, rmse_levels):
-    """Compares an image with Data/Baseline/<name>.png (or an alternate <name>_N.png);
-    with CURVILINEAR_BASELINE_OUT set, writes the image there for a new baseline."""
+def compare_baseline(image, name, max_levels, rmse_levels, folder=BASELINES):
+    """The baseline check of every Python image test (ParaView, in situ): the image must be
+    within `max_levels`/255 everywhere and an RMSE of `rmse_levels`/255 of <folder>/<name>.png
+    or of one of its alternates <name>_1.png, <name>_2.png, ... (as VTK names them). With
+    CURVILINEAR_BASELINE_OUT set, also writes the image there as <name>.png, for a new
+    baseline, and passes when there is none yet."""
     out = os.environ.get("CURVILINEAR_BASELINE_OUT")
     if out:
         write_png(image, os.path.join(out, name + ".png"))
-    candidates = [os.path.join(BASELINES, name + ".png")]
-    candidates += [os.path.join(BASELINES, f"{name}_{n}.png") for n in range(1, 4)]
-    candidates = [c for c in candidates if os.path.isfile(c)]
-    check(candidates, f"no baseline {name}.png in {BASELINES}")
-    results = [difference(image, read_png(c), f"against {os.path.basename(c)}")
+    candidates = []
+    path = os.path.join(folder, name + ".png")
+    while os.path.isfile(path):
+        candidates.append(path)
+        path = os.path.join(folder, f"{name}_{len(candidates)}.png")
+    if out and not candidates:
+        print(f"{name}: no baseline yet, written to {out}", flush=True)
+        return
+    check(candidates, f"no baseline {name}.png in {folder}")
+    results = [difference(image, read_png(c), f"{name} against {os.path.basename(c)}")
                for c in candidates]
     check(any(m <= max_levels and r <= rmse_levels for m, r in results),
           f"{name}: no baseline within max {max_levels}/255 and RMSE {rmse_levels}/255")

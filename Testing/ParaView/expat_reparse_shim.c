@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
 /* Preloaded (LD_PRELOAD) into the ParaView processes of the tests: gives every libexpat
    parser reparse deferral off, the setting VTK 9.2's XML readers need. Debian 12's
    libexpat (2.5.0+deb12u2 and later) turns it on, and ParaView's own data movement

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Run inside the paraview GUI (paraview --script=gui_script.py --exit, see
 test_paraview_gui.py): the plugin was loaded at startup from PV_PLUGIN_PATH. Shows the
 example grid, switches it to "Curvilinear Volume" as a user picks it in the

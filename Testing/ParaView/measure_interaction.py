@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Measures (does not test) how the "Curvilinear Volume" representation behaves while the
 user drags the camera in a ParaView view: the example scene at 512 x 512 in pvpython,
 interactive renders (what the GUI does during a drag: vtkSMRenderViewProxy's

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Renders one scene with the "Curvilinear Volume" representation in pvpython or pvbatch
 (any number of MPI ranks) and writes the image, for test_paraview.py to compare.
 
@@ -18,9 +20,10 @@ usage: render_paraview.py DATASET LAYOUT OUT.png [--surfaces] [--shade] [--size 
   --connect HOST:PORT   renders on a pvserver (pvpython as its client)
 
 Writes OUT.png and OUT.json: {"ranks", "image_size", "progress", "parallel",
-"sample_distance"} (what the representation and mapper on rank 0 did in the last frame; "parallel": it composited the fragments of all
-ranks). A client of a pvserver, whose mapper does not render, writes {"remote": true,
-"client_points": the number of grid points delivered to the client}.
+"sample_distance"} (what the representation and mapper on rank 0 did in the last frame;
+"parallel": it composited the fragments of all ranks). A client of a pvserver, whose mapper
+does not render, writes {"remote": true, "client_points": the number of grid points delivered
+to the client}.
 """
 import argparse
 import json

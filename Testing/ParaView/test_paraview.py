@@ -1,6 +1,8 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Image tests of the "Curvilinear Volume" representation in pvpython, pvbatch (1 and 2
-MPI ranks) and a 2-rank pvserver with a client. Each case renders with render_paraview.py and checks numbers, not just exit
-codes:
+MPI ranks) and a 2-rank pvserver with a client. Each case renders with render_paraview.py and
+checks numbers, not just exit codes:
 
   serial DATASET LAYOUT [--shade]
       pvpython; the image against the command-line renderer's (cvrender, an independent
@@ -46,7 +48,7 @@ def mpi_command(ranks, program, *arguments):
     command = [program, *arguments]
     if ranks > 1:
         exported = [v for v in env if v.startswith(("CURVILINEAR_", "PYTHON", "DISPLAY",
-                                                     "XAUTHORITY", "LD_PRELOAD", "CVRENDER"))]
+                                                    "XAUTHORITY", "LD_PRELOAD", "CVRENDER"))]
         command = [os.environ["MPIEXEC"], "--allow-run-as-root", "--oversubscribe",
                    "-np", str(ranks)] + [a for v in exported for a in ("-x", v)] + command
     return command, env

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+# SPDX-License-Identifier: BSD-3-Clause
 """The plugin in the paraview GUI under Xvfb: paraview starts with the plugin folder on
 PV_PLUGIN_PATH, runs gui_script.py (--script) (the example grid shown as "Curvilinear Volume", the
 array chosen by the representation) and exits. The test checks that the type was offered,
