@@ -251,7 +251,7 @@ private:
     Preintegration::Integrals I0, I1;
     Preintegration::Piece Whole;
     Lighting Light;
-    int Depth;      // halvings
+    int Depth;     // halvings
     int BreakCuts; // cuts at the transfer functions' breaks
   };
 
@@ -259,9 +259,8 @@ private:
   bool Contributes(const Part& part, double length, const Accumulator& result) const
   {
     const double alpha = part.Whole.Opaque ? 1.0 : -std::expm1(-part.Whole.Tau);
-    return (1.0 - result.Alpha) * alpha >
-      this->Settings.Tolerance * length * (part.Theta1 - part.Theta0) /
-      this->Settings.ReferenceLength;
+    return (1.0 - result.Alpha) * alpha > this->Settings.Tolerance * length *
+      (part.Theta1 - part.Theta0) / this->Settings.ReferenceLength;
   }
 
   /**
