@@ -6,8 +6,9 @@
 // order (red, green, blue one way, the reverse the other way). The same boxes rendered by
 // three separate casters as fragments (as three MPI ranks would) and composited must give
 // the same image, for composite and maximum intensity. And the example grid cut into
-// blocks that share faces renders like the whole grid: each block is sampled up to the
-// shared face, none twice.
+// blocks that share faces renders like the whole grid bit for bit (each block is walked up
+// to the shared face, none twice), and like it to rounding when the blocks sit on separate
+// casters whose fragments are composited, as on separate ranks.
 #include "TerrainScene.h"
 
 #include "vtkCurvilinearSystem.h"
@@ -168,10 +169,34 @@ int TestCurvilinearBlocks(int, char*[])
   Compare(RenderImage(cut), wholeImage, rmse, largest);
   std::cout << "example grid in 6 blocks against the whole grid: RMSE " << rmse * 255
             << "/255, largest " << largest * 255 << "/255\n";
-  // The blocks cut each stretch of ray at their shared faces, which moves the samples a
-  // little (the step is 4 m, cells 13 m and more); sampling anything twice or missing a
-  // slice would show as 1/255 and more.
-  ok &= Expect(
-    rmse < 0.05 / 255 && largest < 0.5 / 255, "blocks sharing faces render like the whole grid");
+  // Each block's cell pieces are the whole grid's cell pieces (the walk cuts rays at cell
+  // faces, so a shared face is a cut either way), composited in the same order.
+  ok &= Expect(largest == 0.0, "blocks sharing faces render like the whole grid, bit for bit");
+
+  // The same blocks on six "ranks", each a caster of its own keeping fragments.
+  std::vector<vtkSmartPointer<vtkCurvilinearRayCaster>> ranks;
+  std::vector<vtkIdTypeArray*> offsets;
+  std::vector<vtkDoubleArray*> fragments;
+  for (unsigned int piece = 0; piece < pieces->GetNumberOfBlocks(); ++piece)
+  {
+    auto rank = vtkSmartPointer<vtkCurvilinearRayCaster>::New();
+    scene.Configure(rank, 96);
+    rank->SetInputData(pieces->GetBlock(piece));
+    rank->SetSampleDistance(4.0);
+    rank->FragmentOutputOn();
+    ok &= Expect(rank->Render(), "a rank renders its block's fragments");
+    offsets.push_back(rank->GetFragmentOffsets());
+    fragments.push_back(rank->GetFragments());
+    ranks.push_back(rank);
+  }
+  ok &= Expect(whole->CompositeFragments(offsets, fragments), "the ranks' fragments composite");
+  vtkFloatArray* composited = whole->GetImage();
+  const std::vector<float> fromRanks(
+    composited->GetPointer(0), composited->GetPointer(0) + composited->GetNumberOfValues());
+  Compare(fromRanks, wholeImage, rmse, largest);
+  std::cout << "example grid on 6 ranks against the whole grid: RMSE " << rmse * 255
+            << "/255, largest " << largest * 255 << "/255\n";
+  // Compositing fragments regroups the same products in another order: rounding only.
+  ok &= Expect(largest < 1e-6, "ranks' fragments composite to the whole grid's image");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
