@@ -145,7 +145,7 @@ public:
         this->Light(gradient(theta), point(theta), out);
       }
     };
-    Part stack[MaximumDepth + MaximumBreakCuts + 2];
+    Part* stack = this->Stack;
     int top = 0;
     {
       Part& whole = stack[top++];
@@ -451,6 +451,9 @@ private:
 
   const IntegrationSettings& Settings;
   IntegrationCounters& Counters;
+  /// The parts still to integrate. A member, not a local: a Part's members initialise
+  /// themselves, and a local array of them cost a 6 kB fill per piece (7% of a frame).
+  mutable Part Stack[MaximumDepth + MaximumBreakCuts + 2];
 };
 
 } // namespace vtkCurvilinear
