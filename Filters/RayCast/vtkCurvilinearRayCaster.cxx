@@ -208,6 +208,11 @@ struct vtkCurvilinearRayCaster::Internals
   /// The frame's camera and settings, and one tracer per block.
   std::string MakeTracers(const vtkCurvilinearRayCaster& caster, const double valueRange[2],
     FrameSettings& settings, std::vector<std::unique_ptr<BlockTracer>>& tracers);
+  /// The diagonal of all blocks' bounds: the length the tolerance is shared out over.
+  double DatasetDiagonal() const;
+  /// The fixed step of a block's sampled stretches, or why the sample distance is refused.
+  static std::string BlockStep(
+    const vtkCurvilinearRayCaster& caster, const PreparedGrid& block, double& step);
   /// Bins, allocates the image and renders it; completed is false when it was aborted.
   std::string CastRays(vtkCurvilinearRayCaster& caster, const FrameSettings& settings,
     const std::vector<std::unique_ptr<BlockTracer>>& tracers, FrameCounters& counters,
@@ -501,21 +506,8 @@ std::string vtkCurvilinearRayCaster::Internals::MakeTracers(const vtkCurvilinear
   const Shading frameLighting =
     MakeShading(property, this->Lights, this->Camera, frameCamera, frameOrigin, shade);
   const double tolerance = caster.Tolerance / 255.0;
-  double referenceLength = caster.ReferenceLength;
-  if (!(referenceLength > 0.0))
-  {
-    double bounds[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
-    for (const auto& block : this->Blocks)
-    {
-      for (int a = 0; a < 3; ++a)
-      {
-        bounds[2 * a] = std::min(bounds[2 * a], block->Bounds()[2 * a]);
-        bounds[2 * a + 1] = std::max(bounds[2 * a + 1], block->Bounds()[2 * a + 1]);
-      }
-    }
-    referenceLength = std::sqrt(vtkMath::Distance2BetweenPoints(
-      Vec3(bounds[0], bounds[2], bounds[4]).Data, Vec3(bounds[1], bounds[3], bounds[5]).Data));
-  }
+  const double referenceLength =
+    caster.ReferenceLength > 0.0 ? caster.ReferenceLength : this->DatasetDiagonal();
   this->EffectiveThreshold = caster.EarlyTerminationThreshold >= 0.0
     ? caster.EarlyTerminationThreshold
     : 1.0 - 0.25 * tolerance;
@@ -534,20 +526,11 @@ std::string vtkCurvilinearRayCaster::Internals::MakeTracers(const vtkCurvilinear
     frame.Integration.ReferenceLength = std::max(referenceLength, 1e-300);
     frame.Integration.MaximumStep = caster.SampleDistance > 0.0 ? caster.SampleDistance : HUGE_VAL;
     frame.Integration.StopTransmittance = 1.0 - this->EffectiveThreshold;
-    double step = caster.SampleDistance > 0.0 ? caster.SampleDistance : block->AutomaticStep();
-    if (caster.LocatorStrategy == NEAREST_POINT_FIXED_STEP)
+    double step;
+    const std::string refused = BlockStep(caster, *block, step);
+    if (!refused.empty())
     {
-      // Range 1 finds the nearest point only if it moves by at most one index per step.
-      step = std::min(step, 0.5 * block->SmallestEdge());
-    }
-    // A step absurdly small for the grid would never finish: refuse it by name.
-    constexpr double MostSamplesAcross = 1e6;
-    if (!(step * MostSamplesAcross >= block->Diagonal()))
-    {
-      return "sample distance " + std::to_string(step) +
-        " is too small for this grid: more than a million samples across its diagonal of " +
-        std::to_string(block->Diagonal()) + " (the smallest accepted is " +
-        std::to_string(block->Diagonal() / MostSamplesAcross) + ")";
+      return refused;
     }
     this->EffectiveStep =
       std::min(this->EffectiveStep, walk ? frame.Integration.MaximumStep : step);
@@ -562,6 +545,44 @@ std::string vtkCurvilinearRayCaster::Internals::MakeTracers(const vtkCurvilinear
       std::cos(std::min(0.3, 0.5 / std::sqrt(property->GetSpecularPower(0) + 1.0)));
     frame.Strategy = static_cast<vtkCurvilinear::LocatorStrategy>(caster.LocatorStrategy);
     tracers.push_back(block->NewTracer(frame, caster.EmptySpaceSkipping && composite));
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+double vtkCurvilinearRayCaster::Internals::DatasetDiagonal() const
+{
+  double bounds[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
+  for (const auto& block : this->Blocks)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      bounds[2 * a] = std::min(bounds[2 * a], block->Bounds()[2 * a]);
+      bounds[2 * a + 1] = std::max(bounds[2 * a + 1], block->Bounds()[2 * a + 1]);
+    }
+  }
+  return std::sqrt(vtkMath::Distance2BetweenPoints(
+    Vec3(bounds[0], bounds[2], bounds[4]).Data, Vec3(bounds[1], bounds[3], bounds[5]).Data));
+}
+
+//------------------------------------------------------------------------------
+std::string vtkCurvilinearRayCaster::Internals::BlockStep(
+  const vtkCurvilinearRayCaster& caster, const PreparedGrid& block, double& step)
+{
+  step = caster.SampleDistance > 0.0 ? caster.SampleDistance : block.AutomaticStep();
+  if (caster.LocatorStrategy == NEAREST_POINT_FIXED_STEP)
+  {
+    // Range 1 finds the nearest point only if it moves by at most one index per step.
+    step = std::min(step, 0.5 * block.SmallestEdge());
+  }
+  // A step absurdly small for the grid would never finish: refuse it by name.
+  constexpr double MostSamplesAcross = 1e6;
+  if (!(step * MostSamplesAcross >= block.Diagonal()))
+  {
+    return "sample distance " + std::to_string(step) +
+      " is too small for this grid: more than a million samples across its diagonal of " +
+      std::to_string(block.Diagonal()) + " (the smallest accepted is " +
+      std::to_string(block.Diagonal() / MostSamplesAcross) + ")";
   }
   return std::string();
 }
