@@ -100,8 +100,10 @@ def what_is_measured(results):
         "",
         "- **Ours**: `vtkCurvilinearVolumeMapper` in a render window (display cost included, as "
         "for the built-ins) and the bare `vtkCurvilinearRayCaster` (no window, float image), "
-        "with the default locator (cell walk) at sample distances of %s times the automatic "
-        "one (half the median cell size), early-termination thresholds %s (at %d x %d), and the "
+        "with the default locator (cell walk: each cell's piece of a ray integrated to the "
+        "tolerance, default 0.25/255), its sub-pieces capped at %s times the automatic step "
+        "(half the median cell size; 1x stands for the default, no cap), early-termination "
+        "thresholds %s (at %d x %d), and the "
         "report's locators (heuristic widening, fixed step) at their defaults at %s, unshaded "
         "(exhaustive search, which compares every grid point for every sample, only in "
         "cvbench's Table 4.1). On the large grid: the step sweep (%s) at its largest image only, "

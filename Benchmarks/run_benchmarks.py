@@ -109,7 +109,8 @@ QUICK = Plan(sizes=[128], pareto_size=128, step_factors=[2.0, 1.0, 0.5], termina
 
 REFERENCE_FACTOR = 32  # cvreference's step: the automatic step / 32 (its boundary error is O(h))
 LARGE_REFERENCE_FACTOR = 8  # the same check on the large grid, coarser so that it finishes
-FINE_FACTOR = 16  # the fine-step cvrender reference: the automatic step / 16, no early termination
+FINE_FACTOR = 16  # the fine-step cvrender reference: sub-pieces of at most the automatic step / 16,
+FINE_OPTIONS = ("--early-termination", "1", "--tolerance", "0.01")  # no early termination
 BUILTIN_FAMILIES = ("Bunyk (tetrahedra)", "projected tetrahedra", "ZSweep (tetrahedra)",
                     "fixed point 128^3", "fixed point 256^3", "smart 128^3", "smart 256^3")
 UNSHADED_ONLY = ("bunyk", "projected_tetrahedra", "zsweep")  # they ignore Shade
@@ -211,12 +212,16 @@ class Benchmark:
             return outcome, json.load(f)
 
     def automatic_step(self, scene, scene_path):
-        """cvrender's automatic sample distance for a grid (cached)."""
-        key = self.scene_key(scene_path, "automatic step")
+        """The grid's automatic step, half its median cell size (cached): what the report's
+        strategies sample at, and the unit of the steps swept. The cell walk has no step of
+        its own (a sample distance only caps its sub-pieces), so it is read from a render
+        with the heuristic locator."""
+        key = self.scene_key(scene_path, "automatic step", "heuristic")
         path = os.path.join(self.cache, key + ".step.json")
         if not os.path.isfile(path):
             outcome, stats = self.cvrender(scene_path,
-                                           os.path.join(self.work, scene.name + "_step.npy"))
+                                           os.path.join(self.work, scene.name + "_step.npy"),
+                                           "--locator", "heuristic")
             if stats is None:
                 raise SystemExit("cvrender failed on %s: %s" % (scene_path, outcome.log))
             with open(path, "w") as f:
@@ -227,7 +232,7 @@ class Benchmark:
     def reference(self, scene_path, tool, step):
         """A cached reference image: cvreference at `step`, or cvrender at `step` without
         early termination. Returns (image or None, record)."""
-        key = self.scene_key(scene_path, tool, step)
+        key = self.scene_key(scene_path, tool, step, *FINE_OPTIONS)
         image_path = os.path.join(self.cache, key + ".npy")
         record_path = image_path + ".json"
         cached = os.path.isfile(image_path)
@@ -238,7 +243,7 @@ class Benchmark:
                            "--step", repr(step)]
             else:
                 command = [self.tool("cvrender"), scene_path, "--raw", partial, "--sample-distance",
-                           repr(step), "--early-termination", "1"]
+                           repr(step), *FINE_OPTIONS]
             outcome = supervise(command, partial + ".log", self.args.reference_time_limit,
                                 self.memory_limit, self.env)
             record = {"tool": tool, "step": step, "status": outcome.status,
