@@ -168,6 +168,27 @@ void CopyFragments(const FragmentImage& fragments, vtkIdTypeArray* offsets, vtkD
     }
   }
 }
+/// The frame's counts and its error estimate (over `values` channel values) in stats.
+void CountInto(
+  const FrameCounters& counters, double values, vtkCurvilinearRayCaster::Statistics& stats)
+{
+  stats.Rays = counters.Rays;
+  stats.Samples = counters.March.Samples;
+  stats.RaysTerminatedEarly = counters.RaysTerminatedEarly;
+  stats.CellsVisited = counters.March.Locator.CellsVisited + counters.March.Walk.Cells;
+  stats.WalkSteps = counters.March.Locator.WalkSteps;
+  stats.GlobalSearches = counters.March.Locator.GlobalSearches;
+  stats.PointsCompared = counters.March.Locator.PointsCompared;
+  stats.BoundaryTests = counters.BoundaryTests;
+  stats.Jumps = counters.March.Jumps;
+  stats.FaceTests = counters.March.Walk.FaceTests;
+  stats.AllFaceTests = counters.March.Walk.AllFaceTests;
+  stats.SubPieces = counters.March.Integration.SubPieces;
+  stats.Evaluations = counters.March.Integration.Evaluations;
+  stats.ShadedSamples = counters.March.Integration.Shaded;
+  stats.EstimatedRMSE = 255.0 * std::sqrt(counters.EstimateSquares / values);
+  stats.EstimatedMaximum = 255.0 * counters.EstimateMaximum;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -705,23 +726,7 @@ bool vtkCurvilinearRayCaster::RenderChecked()
   }
   timer->StopTimer();
   stats.RenderSeconds = timer->GetElapsedTime();
-  stats.Rays = counters.Rays;
-  stats.Samples = counters.March.Samples;
-  stats.RaysTerminatedEarly = counters.RaysTerminatedEarly;
-  stats.CellsVisited = counters.March.Locator.CellsVisited + counters.March.Walk.Cells;
-  stats.WalkSteps = counters.March.Locator.WalkSteps;
-  stats.GlobalSearches = counters.March.Locator.GlobalSearches;
-  stats.PointsCompared = counters.March.Locator.PointsCompared;
-  stats.BoundaryTests = counters.BoundaryTests;
-  stats.Jumps = counters.March.Jumps;
-  stats.FaceTests = counters.March.Walk.FaceTests;
-  stats.AllFaceTests = counters.March.Walk.AllFaceTests;
-  stats.SubPieces = counters.March.Integration.SubPieces;
-  stats.Evaluations = counters.March.Integration.Evaluations;
-  stats.ShadedSamples = counters.March.Integration.Shaded;
-  const double values = 4.0 * this->ImageSize[0] * this->ImageSize[1];
-  stats.EstimatedRMSE = 255.0 * std::sqrt(counters.EstimateSquares / values);
-  stats.EstimatedMaximum = 255.0 * counters.EstimateMaximum;
+  CountInto(counters, 4.0 * this->ImageSize[0] * this->ImageSize[1], stats);
   stats.TableError = in.Table.TableError();
   this->LastStatistics = stats;
   in.FrameKey = std::move(key);
