@@ -18,18 +18,26 @@ constexpr double TableTolerance = 1e-9;
 /// Halvings of a segment between nodes, at most; and sub-intervals in all, at most.
 constexpr int MaximumDepth = 14;
 constexpr std::size_t MaximumIntervals = 1 << 16;
+/// Integrand evaluations per table, at most: adaptive Simpson on an integrand it cannot
+/// resolve to the tolerance (values that differ in the last bits only, as from a transfer
+/// function with extreme nodes) would otherwise halve to its depth limit everywhere, 2^40
+/// evaluations; with the cap such a table is built in about a second and stays as accurate
+/// as its evaluations allowed (TableError reports what the interpolant then misses).
+constexpr long long MaximumEvaluations = 1 << 22;
 
 /// Adaptive Simpson integration of f's four channels over [a, b].
 template <typename F>
 void Simpson(const F& f, double a, double b, const double fa[4], const double fm[4],
-  const double fb[4], const double whole[4], const double tolerance[4], int depth, double out[4])
+  const double fb[4], const double whole[4], const double tolerance[4], int depth,
+  long long& budget, double out[4])
 {
   const double m = 0.5 * (a + b), h = b - a;
   double flm[4], frm[4];
   f(0.5 * (a + m), flm);
   f(0.5 * (m + b), frm);
+  budget -= 2;
   double left[4], right[4];
-  bool done = depth <= 0;
+  bool done = depth <= 0 || budget <= 0;
   for (int c = 0; c < 4; ++c)
   {
     left[c] = h / 12.0 * (fa[c] + 4.0 * flm[c] + fm[c]);
@@ -56,8 +64,8 @@ void Simpson(const F& f, double a, double b, const double fa[4], const double fm
   {
     half[c] = 0.5 * tolerance[c];
   }
-  Simpson(f, a, m, fa, flm, fm, left, half, depth - 1, l);
-  Simpson(f, m, b, fm, frm, fb, right, half, depth - 1, r);
+  Simpson(f, a, m, fa, flm, fm, left, half, depth - 1, budget, l);
+  Simpson(f, m, b, fm, frm, fb, right, half, depth - 1, budget, r);
   for (int c = 0; c < 4; ++c)
   {
     out[c] = l[c] + r[c];
@@ -65,17 +73,19 @@ void Simpson(const F& f, double a, double b, const double fa[4], const double fm
 }
 
 template <typename F>
-void Integrate(const F& f, double a, double b, const double tolerance[4], double out[4])
+void Integrate(
+  const F& f, double a, double b, const double tolerance[4], long long& budget, double out[4])
 {
   double fa[4], fm[4], fb[4], whole[4];
   f(a, fa);
   f(0.5 * (a + b), fm);
   f(b, fb);
+  budget -= 3;
   for (int c = 0; c < 4; ++c)
   {
     whole[c] = (b - a) / 6.0 * (fa[c] + 4.0 * fm[c] + fb[c]);
   }
-  Simpson(f, a, b, fa, fm, fb, whole, tolerance, 40, out);
+  Simpson(f, a, b, fa, fm, fb, whole, tolerance, 40, budget, out);
 }
 
 /// Cubic Hermite interpolation on [0, 1] of values v0, v1 with slopes d0, d1 (per unit).
@@ -119,6 +129,7 @@ void Preintegration::Build(const TransferFunction& transfer, double unitDistance
   this->InverseUnitDistance = 1.0 / unitDistance;
   this->Intervals.clear();
   this->LargestError = 0.0;
+  this->Budget = MaximumEvaluations;
   // The tables' nodes are every node of both functions; the segments that pieces are
   // judged smooth in and cut at (Integrals::Segment) lie between their breaks only.
   std::vector<double> breaks = transfer.Opacity.Breaks();
@@ -307,7 +318,7 @@ void Preintegration::AddSegment(
   {
     double rough[4];
     const double crude[4] = { HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL };
-    Integrate(inside, s0, s1, crude, rough);
+    Integrate(inside, s0, s1, crude, this->Budget, rough);
     for (int c = 0; c < 4; ++c)
     {
       scale[c] = std::fabs(rough[c]) + 1e-300;
@@ -332,10 +343,10 @@ void Preintegration::AddSegment(
     double fa[4], fb[4], value[4];
     inside(p.A, fa);
     inside(p.B, fb);
-    Integrate(inside, p.A, p.B, tolerance, value);
+    Integrate(inside, p.A, p.B, tolerance, this->Budget, value);
     const double mid = 0.5 * (p.A + p.B);
     double half[4];
-    Integrate(inside, p.A, mid, tolerance, half);
+    Integrate(inside, p.A, mid, tolerance, this->Budget, half);
     double error = 0.0;
     for (int c = 0; c < 4; ++c)
     {
@@ -346,7 +357,7 @@ void Preintegration::AddSegment(
       const double estimate = Hermite(0.5, 0.0, value[c], interval.Slope0[c], interval.Slope1[c]);
       error = std::max(error, std::fabs(estimate - half[c]) / scale[c]);
     }
-    if (error > TableTolerance && p.Depth < MaximumDepth &&
+    if (error > TableTolerance && p.Depth<MaximumDepth&& this->Budget> 0 &&
       this->Intervals.size() + stack.size() < MaximumIntervals)
     {
       stack.push_back({ mid, p.B, p.Depth + 1 });

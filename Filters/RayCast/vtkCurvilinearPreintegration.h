@@ -160,8 +160,9 @@ private:
   double BucketScale = 0.0;
   std::vector<int> BucketFirst;
   double LargestError = 0.0;
-  std::vector<double> Breaks;                            // of both functions, sorted, distinct
-  int Segments = 0;                                      // stretches between breaks
+  long long Budget = 0;       // integrand evaluations left while the tables are built
+  std::vector<double> Breaks; // of both functions, sorted, distinct
+  int Segments = 0;           // stretches between breaks
   double VisibleLow = HUGE_VAL, VisibleHigh = -HUGE_VAL; // where opacity can be positive
   std::vector<std::array<double, 2>> OpaqueSet;          // sorted disjoint closed intervals
 };
