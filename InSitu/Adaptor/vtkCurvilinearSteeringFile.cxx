@@ -30,12 +30,20 @@ std::string vtkCurvilinearSteeringFile::ReadShared() const
 {
   std::string text;
   const bool reader = !this->Controller || this->Controller->GetLocalProcessId() == 0;
-  if (reader && !this->FileName.empty())
+  if (reader)
   {
-    std::ifstream file(this->FileName);
-    std::ostringstream content;
-    content << file.rdbuf();
-    text = content.str();
+    for (const std::string* name : { &this->FileName, &this->OverlayFileName })
+    {
+      if (!name->empty())
+      {
+        std::ifstream file(*name);
+        std::ostringstream content;
+        content << file.rdbuf();
+        // A newline between the two, so that a first file without a final one cannot
+        // join its last line to the overlay's first.
+        text += content.str() + "\n";
+      }
+    }
   }
   if (this->Controller && this->Controller->GetNumberOfProcesses() > 1)
   {
@@ -60,7 +68,9 @@ bool vtkCurvilinearSteeringFile::Update()
   }
   this->EverRead = true;
   this->Text.swap(text);
+  const std::map<std::string, std::vector<double>> before = this->Entries;
   this->Parse(this->Text);
+  this->FindChanges(before);
   this->Modified();
   return true;
 }
@@ -119,6 +129,28 @@ void vtkCurvilinearSteeringFile::Parse(const std::string& text)
 }
 
 //------------------------------------------------------------------------------
+void vtkCurvilinearSteeringFile::FindChanges(
+  const std::map<std::string, std::vector<double>>& before)
+{
+  this->ChangedNames.clear();
+  for (const auto& entry : this->Entries)
+  {
+    auto old = before.find(entry.first);
+    if (old == before.end() || old->second != entry.second)
+    {
+      this->ChangedNames.push_back(entry.first);
+    }
+  }
+  for (const auto& entry : before)
+  {
+    if (!this->Entries.count(entry.first))
+    {
+      this->ChangedNames.push_back(entry.first);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
 bool vtkCurvilinearSteeringFile::GetValues(
   const std::string& name, std::vector<double>& values) const
 {
@@ -170,6 +202,7 @@ void vtkCurvilinearSteeringFile::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << this->FileName << "\n";
+  os << indent << "OverlayFileName: " << this->OverlayFileName << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "EverRead: " << this->EverRead << "\n";
   os << indent << "Text: " << this->Text.size() << " characters\n";

@@ -18,6 +18,11 @@
  * different parameters). Reading costs one small broadcast per step; nothing is parsed
  * unless the text changed.
  *
+ * A second file, the overlay (SetOverlayFileName), is read the same way after the first:
+ * it is written by a program, the web view's server (InSitu/Web), so that the page's
+ * controls travel the same channel and reach every process at the same step; its entries
+ * replace those of the same name in the first file.
+ *
  * Not a configuration format: no quoting, no sections, values are numbers.
  */
 #ifndef vtkCurvilinearSteeringFile_h
@@ -47,6 +52,13 @@ public:
   ///@}
 
   ///@{
+  /// The overlay file, read after FileName (empty, the default: none). Only process 0's
+  /// value counts: it reads, the others receive.
+  vtkSetStdStringFromCharMacro(OverlayFileName);
+  vtkGetCharFromStdStringMacro(OverlayFileName);
+  ///@}
+
+  ///@{
   /// Processes that read the file together (process 0 reads, all receive); null (the
   /// default) for a serial run.
   virtual void SetController(vtkMultiProcessController* controller);
@@ -73,6 +85,9 @@ public:
   /// Names of all entries.
   std::vector<std::string> GetNames() const;
 
+  /// Names of the entries the last Update that returned true added, changed or removed.
+  const std::vector<std::string>& GetChangedNames() const { return this->ChangedNames; }
+
   /// What was wrong with the last text read (empty when nothing was).
   const std::string& GetLastProblem() const { return this->LastProblem; }
 
@@ -83,12 +98,16 @@ protected:
   /// Process 0's text of the file, broadcast to the others.
   std::string ReadShared() const;
   void Parse(const std::string& text);
+  /// Fills ChangedNames from the entries before and after a Parse.
+  void FindChanges(const std::map<std::string, std::vector<double>>& before);
 
   std::string FileName;
+  std::string OverlayFileName;
   vtkMultiProcessController* Controller = nullptr;
   std::string Text;
   bool EverRead = false;
   std::map<std::string, std::vector<double>> Entries;
+  std::vector<std::string> ChangedNames;
   std::string LastProblem;
 
 private:
