@@ -16,3 +16,13 @@ if (TARGET CurvilinearVolumePlugin)
   vtk_module_definitions(CurvilinearVolume::InSitu
     PRIVATE "CURVILINEAR_INSITU_DEFAULT_PLUGIN=\"$<TARGET_FILE:CurvilinearVolumePlugin>\"")
 endif ()
+
+# The web view (InSitu/Web): its Catalyst script, its server and the Python that runs the
+# server (trame; scripts/setup.sh makes the virtual environment .venv-web).
+set(CURVILINEAR_WEB_PYTHON "${PROJECT_SOURCE_DIR}/.venv-web/bin/python" CACHE FILEPATH
+  "Python with trame, for the web view's server")
+vtk_module_definitions(CurvilinearVolume::InSitu
+  PRIVATE
+    "CURVILINEAR_INSITU_WEB_SCRIPT=\"${CMAKE_CURRENT_SOURCE_DIR}/../Web/web_view.py\""
+    "CURVILINEAR_INSITU_WEB_SERVER=\"${CMAKE_CURRENT_SOURCE_DIR}/../Web/web_server.py\""
+    "CURVILINEAR_INSITU_WEB_PYTHON=\"${CURVILINEAR_WEB_PYTHON}\"")

@@ -9,6 +9,7 @@
 #include "vtkMPI.h"
 #include "vtkSmartPointer.h"
 
+#include <cstdlib>
 #include <exception>
 #include <string>
 #include <vector>
@@ -86,6 +87,10 @@ int Initialize(const std::vector<std::string>& scripts, MPI_Comm* comm, const ch
   }
   auto adaptor = vtkSmartPointer<vtkCurvilinearInSituAdaptor>::New();
   adaptor->SetSteeringFileName(steering ? steering : "");
+  // The web view is an option of this call through the environment, so that every code
+  // instrumented with the four calls gets it without a new argument.
+  const char* web = std::getenv("CV_INSITU_WEB");
+  adaptor->SetWebAddress(web ? web : "");
   vtkMPICommunicatorOpaqueComm opaque(comm);
   const bool ok = adaptor->Initialize(scripts, &opaque);
   if (!ok)

@@ -29,10 +29,13 @@
 #include "vtkXMLStructuredGridWriter.h"
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <thread>
+
+#include <unistd.h> // mkdtemp, rmdir
 
 vtkStandardNewMacro(vtkCurvilinearInSituAdaptor);
 
@@ -45,6 +48,15 @@ double Now()
 
 /// The channel the scripts' TrivialProducer(registrationName="input") receives.
 constexpr const char* ChannelName = "input";
+
+/// How often a held (paused) run looks at the steering channel.
+constexpr std::chrono::milliseconds PollInterval(50);
+
+/// setenv unless the user already set the variable.
+void DefaultEnvironment(const char* name, const char* value)
+{
+  setenv(name, value, 0);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -117,13 +129,14 @@ bool vtkCurvilinearInSituAdaptor::Initialize(
   this->NumberOfRanks = controller ? controller->GetNumberOfProcesses() : 1;
   this->Steering->SetController(controller);
   this->Processor = processor;
-  if (!this->LoadPlugin())
+  std::vector<std::string> pipelines = scripts;
+  if (!this->LoadPlugin() || (!this->WebAddress.empty() && !this->StartWeb(pipelines)))
   {
     const std::string message = this->LastError;
     this->Finalize();
     return this->Fail(message);
   }
-  for (const std::string& script : scripts)
+  for (const std::string& script : pipelines)
   {
     // Version 1 (coprocessing) or 2 (extractors) as the script says ("# script-version: N"
     // or "paraview version X.Y" in its first comment lines); version 2 when it says nothing.
@@ -144,6 +157,48 @@ bool vtkCurvilinearInSituAdaptor::Initialize(
   this->NumberOfSteps = this->NumberOfCoProcessedSteps = 0;
   this->InSituSeconds = this->LastStepSeconds = 0.0;
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkCurvilinearInSituAdaptor::StartWeb(std::vector<std::string>& scripts)
+{
+#ifdef CURVILINEAR_INSITU_WEB_SCRIPT
+  // The script and its server find each other through the environment: inside legacy
+  // Catalyst a script does not know its own path.
+  DefaultEnvironment("CV_INSITU_WEB_SERVER", CURVILINEAR_INSITU_WEB_SERVER);
+  DefaultEnvironment("CV_INSITU_WEB_PYTHON", CURVILINEAR_INSITU_WEB_PYTHON);
+  setenv("CV_INSITU_WEB", this->WebAddress.c_str(), 1);
+  if (this->Rank == 0)
+  {
+    // The page's controls land in a folder only this user can reach.
+    const char* tmp = std::getenv("TMPDIR");
+    std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/cvweb-XXXXXX";
+    if (!mkdtemp(&pattern[0]))
+    {
+      return this->Fail("Initialize: cannot create the web view's folder " + pattern);
+    }
+    this->WebFolder = pattern;
+    const std::string controls = this->WebFolder + "/controls.txt";
+    setenv("CV_INSITU_WEB_CONTROLS", controls.c_str(), 1);
+    this->Steering->SetOverlayFileName(controls.c_str());
+  }
+  scripts.emplace_back(CURVILINEAR_INSITU_WEB_SCRIPT);
+  return true;
+#else
+  (void)scripts;
+  return this->Fail("Initialize: this build has no web view");
+#endif
+}
+
+//------------------------------------------------------------------------------
+bool vtkCurvilinearInSituAdaptor::WebFrameDue(long long step) const
+{
+  if (this->WebAddress.empty())
+  {
+    return false;
+  }
+  const long long every = static_cast<long long>(this->Steering->GetValue("web_every", 10.0));
+  return every > 0 && step % every == 0;
 }
 
 //------------------------------------------------------------------------------
@@ -403,25 +458,15 @@ bool vtkCurvilinearInSituAdaptor::Execute(long long step, double time)
     return this->Fail("Execute: called before SetGrid");
   }
   const double start = Now();
-  this->UpdateSteering();
-
-  this->Description->SetTimeData(time, static_cast<vtkIdType>(step));
-  vtkNew<vtkFieldData> steering;
-  this->Steering->AddTo(steering);
-  this->Description->SetUserData(steering);
-  // The grid goes in before the scripts are asked: a version 2 script is imported on the
-  // first request and builds its pipeline on the data it finds then. (Wrapping costs
-  // nothing, so there is no reason to wait for the answer as copying adaptors do.)
-  this->Description->GetInputDescriptionByName(ChannelName)->SetGrid(this->Blocks);
-  bool ok = true;
-  if (this->Processor->RequestDataDescription(this->Description))
+  if (this->UpdateSteering())
   {
-    this->MarkModified();
-    ok = this->Processor->CoProcess(this->Description) != 0;
-    ++this->NumberOfCoProcessedSteps;
+    this->LogChanges(step - 1);
   }
+
+  bool ok = this->RunPipelines(step, time, this->WebFrameDue(step), false);
   ++this->NumberOfSteps;
   this->PauseIfAsked(step);
+  ok = this->HoldWhilePaused(step, time) && ok;
   this->LastStepSeconds = Now() - start;
   this->InSituSeconds += this->LastStepSeconds;
   return ok ? true
@@ -430,12 +475,127 @@ bool vtkCurvilinearInSituAdaptor::Execute(long long step, double time)
 }
 
 //------------------------------------------------------------------------------
-void vtkCurvilinearInSituAdaptor::UpdateSteering()
+bool vtkCurvilinearInSituAdaptor::RunPipelines(long long step, double time, bool force, bool held)
 {
-  if (this->Steering->Update() && this->Rank == 0 && !this->Steering->GetLastProblem().empty())
+  this->Description->SetTimeData(time, static_cast<vtkIdType>(step));
+  this->Description->SetForceOutput(force);
+  vtkNew<vtkFieldData> steering;
+  this->Steering->AddTo(steering);
+  if (held)
+  {
+    // Tells the web view that the run holds at this step.
+    vtkNew<vtkDoubleArray> array;
+    array->SetName("web_held");
+    array->InsertNextValue(1.0);
+    steering->AddArray(array);
+  }
+  this->Description->SetUserData(steering);
+  // The grid goes in before the scripts are asked: a version 2 script is imported on the
+  // first request and builds its pipeline on the data it finds then. (Wrapping costs
+  // nothing, so there is no reason to wait for the answer as copying adaptors do.)
+  this->Description->GetInputDescriptionByName(ChannelName)->SetGrid(this->Blocks);
+  if (!this->Processor->RequestDataDescription(this->Description))
+  {
+    return true;
+  }
+  this->MarkModified();
+  ++this->NumberOfCoProcessedSteps;
+  return this->Processor->CoProcess(this->Description) != 0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkCurvilinearInSituAdaptor::HoldWhilePaused(long long step, double time)
+{
+  const bool paused = this->Steering->GetValue("paused", 0.0) != 0.0;
+  if (this->WebAddress.empty() ||
+    (!paused &&
+      static_cast<long long>(this->Steering->GetValue("web_pause_at_step", -1.0)) != step))
+  {
+    return true;
+  }
+  const double timeout = this->Steering->GetValue("pause_timeout", 300.0);
+  const double resumes = this->Steering->GetValue("resumes", 0.0);
+  vtkMultiProcessController* controller = this->Steering->GetController();
+  if (this->Rank == 0)
+  {
+    std::cout << "web: paused after step " << step << std::endl;
+  }
+  // The page shows the step the run holds at, as held.
+  bool ok = this->RunPipelines(step, time, true, true);
+  const double start = Now();
+  for (;;)
+  {
+    // Process 0 decides when to stop waiting, so all processes leave together.
+    int stop = this->Rank == 0 && Now() - start > timeout ? 1 : 0;
+    if (controller && this->NumberOfRanks > 1)
+    {
+      controller->Broadcast(&stop, 1, 0);
+    }
+    if (stop)
+    {
+      break;
+    }
+    if (this->UpdateSteering())
+    {
+      this->LogChanges(step);
+      // The page resumes (or steps) by counting "resumes"; a steering file by paused = 0.
+      if (this->Steering->GetValue("resumes", 0.0) != resumes ||
+        (paused && this->Steering->GetValue("paused", 0.0) == 0.0))
+      {
+        break;
+      }
+      // A camera or transfer function change while paused: show it on this step.
+      ok = this->RunPipelines(step, time, true, true) && ok;
+    }
+    std::this_thread::sleep_for(PollInterval);
+  }
+  if (this->Rank == 0)
+  {
+    std::cout << "web: resumed after step " << step << std::endl;
+  }
+  return ok;
+}
+
+//------------------------------------------------------------------------------
+void vtkCurvilinearInSituAdaptor::LogChanges(long long step) const
+{
+  if (this->Rank != 0 || this->WebAddress.empty())
+  {
+    return;
+  }
+  for (const std::string& name : this->Steering->GetChangedNames())
+  {
+    std::vector<double> values;
+    std::cout << "steering: after step " << step << " " << name;
+    if (this->Steering->GetValues(name, values))
+    {
+      std::cout << " =";
+      for (double value : values)
+      {
+        std::cout << " " << value;
+      }
+    }
+    else
+    {
+      std::cout << " removed";
+    }
+    std::cout << "\n";
+  }
+  std::cout.flush();
+}
+
+//------------------------------------------------------------------------------
+bool vtkCurvilinearInSituAdaptor::UpdateSteering()
+{
+  if (!this->Steering->Update())
+  {
+    return false;
+  }
+  if (this->Rank == 0 && !this->Steering->GetLastProblem().empty())
   {
     std::cerr << "steering: lines skipped:\n" << this->Steering->GetLastProblem();
   }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -491,6 +651,13 @@ bool vtkCurvilinearInSituAdaptor::Finalize()
   this->Block = nullptr;
   this->Wrapped.clear();
   this->Steering->SetController(nullptr);
+  if (!this->WebFolder.empty())
+  {
+    // The web script stopped its server when Catalyst finalized it: nothing writes here.
+    std::remove((this->WebFolder + "/controls.txt").c_str());
+    rmdir(this->WebFolder.c_str());
+    this->WebFolder.clear();
+  }
   return ok ? true : this->Fail("Finalize: Catalyst failed to finalize");
 }
 
@@ -519,6 +686,8 @@ void vtkCurvilinearInSituAdaptor::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "PluginFileName: " << this->PluginFileName << "\n";
+  os << indent << "WebAddress: " << this->WebAddress << "\n";
+  os << indent << "WebFolder: " << this->WebFolder << "\n";
   os << indent << "Processor: " << this->Processor.Get() << "\n";
   os << indent << "Description: " << this->Description.Get() << "\n";
   os << indent << "Blocks: " << this->Blocks.Get() << "\n";

@@ -27,6 +27,13 @@
  *   pipelines run. Between steps it re-reads the steering file (vtkCurvilinearSteeringFile)
  *   and hands its entries to the scripts as field data of the data description.
  *
+ * - With a web address (SetWebAddress, or CV_INSITU_WEB through the C API) the adaptor adds
+ *   the web view's Catalyst script (InSitu/Web/web_view.py), whose process 0 starts the
+ *   page's server, and reads the page's controls as the steering overlay file: a web frame
+ *   every `web_every` steps (steering entry, default 10); `paused = 1` or
+ *   `web_pause_at_step = N` hold the run after the step until the page resumes it, and
+ *   any other change meanwhile renders the same step again, so the page shows it at once.
+ *
  * Every method reports failure by returning false with a message in GetLastError(); none
  * throws or aborts, so a mistake in the in-situ setup cannot take the simulation down.
  *
@@ -76,6 +83,15 @@ public:
    */
   vtkSetStdStringFromCharMacro(PluginFileName);
   vtkGetCharFromStdStringMacro(PluginFileName);
+  ///@}
+
+  ///@{
+  /**
+   * `[HOST:]PORT` of the web view (InSitu/Web/README.md), before Initialize; empty (the
+   * default): none. Must be the same on every process.
+   */
+  vtkSetStdStringFromCharMacro(WebAddress);
+  vtkGetCharFromStdStringMacro(WebAddress);
   ///@}
 
   ///@{
@@ -168,13 +184,29 @@ protected:
     vtkDataArray* coordinates);
   bool LoadPlugin();
   void MarkModified();
-  /// Re-reads the steering file (collective); process 0 reports skipped lines.
-  void UpdateSteering();
+  /// Re-reads the steering file (collective); process 0 reports skipped lines. True when
+  /// the entries changed.
+  bool UpdateSteering();
   /// Waits, after the step asked for by the steering entry "pause_at_step", until the
   /// steering file changes (or "pause_timeout" seconds, default 300, have passed).
   void PauseIfAsked(long long step);
+  /// Sets up the web view: its script, the private folder of its controls (process 0).
+  bool StartWeb(std::vector<std::string>& scripts);
+  /// True when the web view wants a frame of this step (steering entry "web_every").
+  bool WebFrameDue(long long step) const;
+  /// Hands the steering entries and the grid to Catalyst and runs the pipelines that want
+  /// this step (`force`: all of them, for the web view's frame; `held`: the run holds).
+  bool RunPipelines(long long step, double time, bool force, bool held);
+  /// Holds the run after the step while the steering entry "paused" is 1, or after the
+  /// step "web_pause_at_step", until "resumes" changes (or paused goes back to 0);
+  /// re-renders the step when another entry changes meanwhile. False when Catalyst failed.
+  bool HoldWhilePaused(long long step, double time);
+  /// Process 0 prints the entries the last steering update changed.
+  void LogChanges(long long step) const;
 
   std::string PluginFileName;
+  std::string WebAddress;
+  std::string WebFolder;
   vtkSmartPointer<vtkCPProcessor> Processor;
   vtkSmartPointer<vtkCPDataDescription> Description;
   vtkSmartPointer<vtkMultiBlockDataSet> Blocks;
