@@ -34,6 +34,7 @@ struct Options
   std::string Output = "insitu";
   std::string Steering;
   std::string Live;
+  std::string Web;
   std::string Summary;
   std::string Dump;
   long long DumpStep = -1;
@@ -51,6 +52,7 @@ const char* const Usage =
   "  --script FILE        Catalyst script (repeatable; default Scripts/plume_volume.py)\n"
   "  --steering FILE      steering file re-read every step (InSitu/README.md)\n"
   "  --live HOST:PORT     Catalyst Live: connect to a ParaView GUI listening there\n"
+  "  --web [HOST:]PORT    serve the live page there from rank 0 (host default 127.0.0.1)\n"
   "  --wind U             wind speed at the top (m/s, default 8)\n"
   "  --emission Q         emission rate (default 1)\n"
   "  --dump STEP FILE     write this rank's block (.vts) after STEP (FILE_rank.vts in parallel)\n"
@@ -96,6 +98,8 @@ bool Parse(int argc, char** argv, Options& options)
       need(1), options.Steering = argv[++n];
     else if (arg == "--live")
       need(1), options.Live = argv[++n];
+    else if (arg == "--web")
+      need(1), options.Web = argv[++n];
     else if (arg == "--wind")
       need(1), options.Settings.WindSpeed = std::atof(argv[++n]);
     else if (arg == "--emission")
@@ -158,10 +162,29 @@ void ConfigureDefaultScript(const Options& options)
   {
     setenv("CV_INSITU_LIVE", options.Live.c_str(), 1);
   }
+  if (!options.Web.empty())
+  {
+    // The API's web option (InSitu/README.md), and the simulation's own parameters the
+    // page offers: name, lowest, highest, current value, label.
+    setenv("CV_INSITU_WEB", options.Web.c_str(), 1);
+    const std::string parameters = "emission_rate 0 20 " +
+      std::to_string(options.Settings.EmissionRate) + " Emission rate;wind_speed 0.5 30 " +
+      std::to_string(options.Settings.WindSpeed) + " Wind at the top (m/s)";
+    setenv("CV_INSITU_WEB_PARAMETERS", parameters.c_str(), 0);
+  }
 }
 
-/// Applies the steering file's simulation parameters; prints what changed.
-void Steer(cv_insitu_context* insitu, PlumeModel& model, long long step, int rank)
+/// A steering change the simulation applied, for the summary.
+struct Change
+{
+  long long Step;
+  std::string Name;
+  double Value;
+};
+
+/// Applies the steering file's simulation parameters; prints and records what changed.
+void Steer(cv_insitu_context* insitu, PlumeModel& model, long long step, int rank,
+  std::vector<Change>& changes)
 {
   double value = 0.0;
   if (cv_insitu_get_parameter(insitu, "wind_speed", &value) == CV_INSITU_OK &&
@@ -171,6 +194,7 @@ void Steer(cv_insitu_context* insitu, PlumeModel& model, long long step, int ran
       std::printf(
         "steering: after step %lld wind_speed %g -> %g\n", step, model.GetWindSpeed(), value);
     model.SetWindSpeed(value);
+    changes.push_back({ step, "wind_speed", value });
   }
   if (cv_insitu_get_parameter(insitu, "emission_rate", &value) == CV_INSITU_OK &&
     value != model.GetEmissionRate())
@@ -179,6 +203,7 @@ void Steer(cv_insitu_context* insitu, PlumeModel& model, long long step, int ran
       std::printf(
         "steering: after step %lld emission_rate %g -> %g\n", step, model.GetEmissionRate(), value);
     model.SetEmissionRate(value);
+    changes.push_back({ step, "emission_rate", value });
   }
 }
 }
@@ -234,9 +259,17 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "cvplume: rank %d: %s\n", rank, cv_insitu_last_error());
     cv_insitu_finalize(&insitu);
   }
+  // A second field for the web page's field choice: the height of each point (wrapped too).
+  if (insitu && !options.Web.empty() &&
+    cv_insitu_set_field(insitu, "height", CV_INSITU_POINTS, model.Z(), model.NumberOfPoints()) !=
+      CV_INSITU_OK)
+  {
+    std::fprintf(stderr, "cvplume: rank %d: %s\n", rank, cv_insitu_last_error());
+  }
+  std::vector<Change> changes;
   if (insitu)
   {
-    Steer(insitu, model, 0, rank);
+    Steer(insitu, model, 0, rank, changes);
   }
 
   double simulated = 0.0, simulationSeconds = 0.0;
@@ -264,7 +297,7 @@ int main(int argc, char** argv)
       {
         frames.emplace_back(step, last); // a step Catalyst ran its pipelines on, and its cost
       }
-      Steer(insitu, model, step, rank);
+      Steer(insitu, model, step, rank, changes);
       if (step == options.DumpStep)
       {
         const std::string name = ranks == 1 ? options.Dump
@@ -319,6 +352,12 @@ int main(int argc, char** argv)
       for (std::size_t n = 0; n < frames.size(); ++n)
       {
         json << (n ? ", " : "") << "[" << frames[n].first << ", " << frames[n].second << "]";
+      }
+      json << "], \"steering_changes\": [";
+      for (std::size_t n = 0; n < changes.size(); ++n)
+      {
+        json << (n ? ", " : "") << "[" << changes[n].Step << ", \"" << changes[n].Name << "\", "
+             << changes[n].Value << "]";
       }
       json << "]}\n";
     }
