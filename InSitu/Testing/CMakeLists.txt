@@ -31,3 +31,13 @@ foreach (_cv_case IN ITEMS serial mpi fortran steering live)
   curvilinear_add_python_test(InSitu.${_cv_case} test_insitu.py ${_cv_case}
     LABELS InSitu TIMEOUT 180 ENVIRONMENT ${_cv_insitu_env})
 endforeach ()
+
+# The web view in a real browser (label Web): headless Chromium driven by playwright from
+# the trame virtual environment (scripts/setup.sh installs both).
+find_program(CURVILINEAR_CHROMIUM chromium DOC "Chromium, for the web view's browser tests")
+foreach (_cv_case IN ITEMS viewers controls mpi)
+  curvilinear_add_python_test(Web.${_cv_case} test_web.py ${_cv_case}
+    LABELS Web TIMEOUT 240 ENVIRONMENT ${_cv_insitu_env}
+      "CURVILINEAR_WEB_PYTHON=${CURVILINEAR_WEB_PYTHON}"
+      "CHROMIUM=${CURVILINEAR_CHROMIUM}")
+endforeach ()
