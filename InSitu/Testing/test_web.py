@@ -8,13 +8,15 @@ that the browsers are there before the frames they look for; the page resumes it
             refused (and logged), with it the page loads; frames arrive by push and change
             as steps advance; the frames equal the run's own PNGs of the same steps; a
             second browser sees the same frame; a third, killed mid-run, leaves the run
-            finishing normally with all its images.
+            finishing normally with all its images; pause in one browser, resume in the
+            other.
   controls  while held: an out-of-range value and malformed messages change nothing (a
             message in the page, nothing re-rendered); a drag re-renders the step with a
             new camera, and that image equals cvrender's for the camera on the grid the
             run dumped; an opacity change shows in the next frame; the emission rate set
-            in the page reaches the simulation (its log and summary); single step and
-            resume.
+            in the page reaches the simulation (its log and summary); the colour preset,
+            the field, shading and the image size show in the next frames; single step
+            and resume.
   mpi       2 ranks: only rank 0 serves, and the page's frame is the composited image of
             both ranks (equal to the run's PNG of that step).
 
@@ -208,6 +210,13 @@ def case_viewers(folder, sync_playwright):
         largest, _ = cv.difference(frame(first, folder, "first.png"), shared, "two browsers")
         cv.check(largest == 0, "two browsers show different frames of the same step")
         run.wait_for("web: 2 viewer(s)")
+        # Pause and resume from the page: the run holds, both pages say so.
+        seen = len(run.lines)
+        first.click("#pause")
+        held = int(re.search(r"after step (\d+)", run.wait_for("web: paused", after=seen)).group(1))
+        wait_state(second, f"s.paused && s.step == {held}")
+        second.click("#resume")
+        run.wait_for(f"web: resumed after step {held}", after=seen)
         # The run's own PNG of that step: the same view through the PNG extractor.
         png = os.path.join(folder, f"plume_{step:06d}.png")
         # A third browser, killed without closing anything.
@@ -282,10 +291,24 @@ def case_controls(folder, sync_playwright):
         # The transfer function: three times the opacity.
         page.evaluate("window.trame.state.set('opacity_scale', 3)")
         wait_state(page, f"s.frames_shown > {shown}")
+        shown = state(page, "frames_shown")
         brighter = frame(page, folder, "opacity.png")
         run.wait_for("steering: after step 40 opacity_scale = 3")
         cv.check(cv.covered(brighter, background()) > cv.covered(dragged, background()),
                  "three times the opacity does not show in the next frame")
+        # The other view controls: each shows in the next frame.
+        for name, value, what in (("preset", "Inferno (matplotlib)", "the colour preset"),
+                                  ("field", "height", "the field shown"),
+                                  ("shade", True, "shading"),
+                                  ("image_size", 384, "the image size")):
+            before = frame(page, folder, "before.png")
+            page.evaluate(f"window.trame.state.set({name!r}, {json.dumps(value)})")
+            wait_state(page, f"s.frames_shown > {shown}")
+            shown = state(page, "frames_shown")
+            after = frame(page, folder, "after.png")
+            changed = after.shape != before.shape or cv.difference(before, after, what)[0] > 20
+            cv.check(changed, f"{what} does not show in the next frame")
+        cv.check(frame(page, folder, "size.png").shape[:2] == (384, 384), "not 384 x 384")
         # The simulation's own parameter, then one step, then resume.
         page.fill("#parameter_emission_rate", "5")
         page.press("#parameter_emission_rate", "Enter")
