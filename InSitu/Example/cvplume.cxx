@@ -174,7 +174,7 @@ void ConfigureDefaultScript(const Options& options)
   }
 }
 
-/// A steering change the simulation applied, for the summary.
+/// A steering change the simulation or its scripts applied, for the summary.
 struct Change
 {
   long long Step;
@@ -204,6 +204,22 @@ void Steer(cv_insitu_context* insitu, PlumeModel& model, long long step, int ran
         "steering: after step %lld emission_rate %g -> %g\n", step, model.GetEmissionRate(), value);
     model.SetEmissionRate(value);
     changes.push_back({ step, "emission_rate", value });
+  }
+}
+
+/// Records changes of the view's steering entries (the scripts apply them), for the summary.
+void RecordViewChanges(cv_insitu_context* insitu, long long step, std::vector<Change>& changes,
+  std::vector<std::pair<std::string, double>>& last)
+{
+  for (auto& entry : last)
+  {
+    double value = 0.0;
+    if (cv_insitu_get_parameter(insitu, entry.first.c_str(), &value) == CV_INSITU_OK &&
+      value != entry.second)
+    {
+      entry.second = value;
+      changes.push_back({ step, entry.first, value });
+    }
   }
 }
 }
@@ -267,9 +283,13 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "cvplume: rank %d: %s\n", rank, cv_insitu_last_error());
   }
   std::vector<Change> changes;
+  // The transfer function's entries and the frame interval, as they start out.
+  std::vector<std::pair<std::string, double>> view = { { "opacity_scale", 1.0 },
+    { "tf_preset", 0.0 }, { "web_every", 10.0 } };
   if (insitu)
   {
     Steer(insitu, model, 0, rank, changes);
+    RecordViewChanges(insitu, 0, changes, view);
   }
 
   double simulated = 0.0, simulationSeconds = 0.0;
@@ -298,6 +318,7 @@ int main(int argc, char** argv)
         frames.emplace_back(step, last); // a step Catalyst ran its pipelines on, and its cost
       }
       Steer(insitu, model, step, rank, changes);
+      RecordViewChanges(insitu, step, changes, view);
       if (step == options.DumpStep)
       {
         const std::string name = ranks == 1 ? options.Dump

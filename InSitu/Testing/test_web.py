@@ -323,6 +323,8 @@ def case_controls(folder, sync_playwright):
              "the simulation did not take the emission rate from the page")
     cv.check([40, "emission_rate", 5] in summary["steering_changes"],
              "the summary does not record the page's emission rate")
+    cv.check([40, "opacity_scale", 3] in summary["steering_changes"],
+             "the summary does not record the page's opacity")
     with open(SCENE) as f:
         scene = json.load(f)
     scene["data"]["file"] = dump
