@@ -195,7 +195,7 @@ class Viewer:
         s.trame__title = "cvplume: live view"
         s.frame = ""
         s.step, s.sim_time, s.frame_seconds, s.frames_shown = 0, 0.0, 0.0, 0
-        s.rendering, s.paused, s.viewers, s.message = False, False, 0, ""
+        s.rendering, s.rendering_step, s.paused, s.viewers, s.message = False, 0, False, 0, ""
         s.fields, s.presets, s.sizes, s.parameters = [], [], SIZES, []
         s.field, s.preset, s.opacity_scale, s.color_low, s.color_high = "", "", 1.0, 0.0, 1.0
         s.shade, s.image_size, s.web_every = False, 512, 10
@@ -214,8 +214,10 @@ class Viewer:
                 html.Span("step {{ step }} | t = {{ sim_time.toFixed(1) }} s | "
                           "frame {{ (1000 * frame_seconds).toFixed(0) }} ms | "
                           "{{ viewers }} viewer(s)", id="status", classes="mx-2")
-                v3.VProgressLinear(indeterminate=True, active=("rendering",), absolute=True,
-                                   location="bottom", id="progress")
+                # A still badge, not an animation: a page that repaints continuously
+                # costs its machine a fair share of a core.
+                v3.VChip("rendering step {{ rendering_step }}", v_show="rendering",
+                         id="progress", color="primary", size="small", classes="mx-2")
             with layout.drawer:
                 self.build_controls()
             with layout.content:
@@ -445,7 +447,7 @@ class Viewer:
 
     def show_rendering(self, step):
         with self.state:
-            self.state.rendering = True
+            self.state.rendering, self.state.rendering_step = True, step
 
     def publish(self):
         with self.lock:
