@@ -181,7 +181,7 @@ def background():
 
 
 def case_viewers(folder, sync_playwright):
-    run = Run(folder)
+    run = Run(folder, steering="web_pause_at_step = 100\n")
     base = run.url.split("?")[0]
     cv.check(status(base) == 403, "the page was served without the token")
     cv.check(status(base + "?secret=wrong") == 403, "the page was served with a wrong token")
@@ -194,31 +194,35 @@ def case_viewers(folder, sync_playwright):
         wait_state(first, "s.paused")
         first.click("#resume")
         wait_state(first, "s.step >= 10 && s.frame")
-        step_a = state(first, "step")
+        source = first.get_attribute("#frame", "src")
         image_a = frame(first, folder, "a.png")
-        wait_state(first, f"s.step > {step_a}")
+        first.wait_for_function("old => document.querySelector('#frame').src !== old",
+                                arg=source, timeout=60000)
         image_b = frame(first, folder, "b.png")
-        largest, _ = cv.difference(image_a, image_b, f"frames of steps {step_a} and later")
+        largest, _ = cv.difference(image_a, image_b, "two frames in turn")
         cv.check(largest > 5, "the frame did not change as the steps advanced")
-        # A viewer that connects late gets the newest frame at once, the same as the first's.
+        # A viewer that connects late gets the newest frame at once.
         second = open_page(launch(p), run.url)
         wait_state(second, "s.frame", timeout=5)
-        wait_state(first, "s.step % 100 == 0")
-        step = state(first, "step")
-        wait_state(second, f"s.step == {step}", timeout=5)
+        run.wait_for("web: 2 viewer(s)")
+        # Held at step 100 (steering): both show the same frame, the run's PNG of it.
+        wait_state(first, "s.step == 100 && s.paused")
+        wait_state(second, "s.step == 100 && s.paused", timeout=5)
         shared = frame(second, folder, "second.png")
         largest, _ = cv.difference(frame(first, folder, "first.png"), shared, "two browsers")
         cv.check(largest == 0, "two browsers show different frames of the same step")
-        run.wait_for("web: 2 viewer(s)")
-        # Pause and resume from the page: the run holds, both pages say so.
+        largest, _ = cv.difference(shared, cv.read_png(os.path.join(folder, "plume_000100.png")),
+                                   "the page against the run's PNG of step 100")
+        cv.check(largest <= 2, "the page's frame differs from the run's image of the same step")
+        second.click("#resume")
+        run.wait_for("web: resumed after step 100")
+        # Pause in one browser, resume in the other: the run holds, both pages say so.
         seen = len(run.lines)
         first.click("#pause")
         held = int(re.search(r"after step (\d+)", run.wait_for("web: paused", after=seen)).group(1))
         wait_state(second, f"s.paused && s.step == {held}")
         second.click("#resume")
         run.wait_for(f"web: resumed after step {held}", after=seen)
-        # The run's own PNG of that step: the same view through the PNG extractor.
-        png = os.path.join(folder, f"plume_{step:06d}.png")
         # A third browser, killed without closing anything.
         killed = subprocess.Popen([chromium(), "--headless", "--no-sandbox", "--disable-gpu",
                                    f"--user-data-dir={folder}/profile", run.url],
@@ -235,8 +239,6 @@ def case_viewers(folder, sync_playwright):
         cv.check(os.path.isfile(os.path.join(folder, f"plume_{s:06d}.png")),
                  f"image of step {s} missing")
     cv.check(summary["failures"] == 0 and summary["steps"] == 300, "the run did not end well")
-    largest, _ = cv.difference(shared, cv.read_png(png), f"page against the run's PNG, step {step}")
-    cv.check(largest <= 2, "the page's frame differs from the run's image of the same step")
 
 
 def case_controls(folder, sync_playwright):

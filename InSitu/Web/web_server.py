@@ -44,6 +44,8 @@ SIZES = [256, 384, 512, 768, 1024]
 #: Degrees of orbit per pixel of drag, and the zoom per wheel notch (100 units of deltaY).
 DEGREES_PER_PIXEL = 0.4
 ZOOM_PER_NOTCH = 1.1
+#: Seconds the server may take to stop once its run has ended.
+STOP_SECONDS = 5.0
 #: Pages that are the application itself (the rest are its public scripts and styles).
 PAGES = ("/", "/index.html")
 
@@ -425,12 +427,22 @@ class Viewer:
 
     # --- frames ------------------------------------------------------------------------
     def read_frames(self):
-        """Drains the socket from the simulation; keeps only the newest frame."""
+        """Drains the socket from the simulation; keeps only the newest frame. Stops the
+        server when the run closes its end (or sends what cannot be read)."""
+        try:
+            self.drain()
+        finally:
+            print("web: the run ended; stopping the page's server", flush=True)
+            self.loop.call_soon_threadsafe(lambda: asyncio.ensure_future(self.server.stop()))
+            # Whatever the pages still hold open: the server does not outlive its run.
+            threading.Timer(STOP_SECONDS, os._exit, (0,)).start()
+
+    def drain(self):
         while True:
             try:
                 message = self.frames.recv_bytes()
             except (EOFError, OSError):
-                break
+                return
             header, _, payload = message.partition(b"\n")
             header = json.loads(header)
             if header["type"] == "rendering":
@@ -442,8 +454,6 @@ class Viewer:
                     continue
                 self.publishing = True
             self.loop.call_soon_threadsafe(self.publish)
-        print("web: the run ended; stopping the page's server", flush=True)
-        self.loop.call_soon_threadsafe(lambda: asyncio.ensure_future(self.server.stop()))
 
     def show_rendering(self, step):
         with self.state:
