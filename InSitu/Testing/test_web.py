@@ -7,9 +7,9 @@ that the browsers are there before the frames they look for; the page resumes it
   viewers   access: the page and its socket without the token or with a wrong one are
             refused (and logged), with it the page loads; frames arrive by push and change
             as steps advance; the frames equal the run's own PNGs of the same steps; a
-            second browser sees the same frame; a third, killed mid-run, leaves the run
-            finishing normally with all its images; pause in one browser, resume in the
-            other.
+            second browser sees the same frame; a third, stalled (stopped) and then
+            killed mid-run, leaves the run going on and finishing normally with all its
+            images; pause in one browser, resume in the other.
   controls  while held: an out-of-range value and malformed messages change nothing (a
             message in the page, nothing re-rendered); a drag re-renders the step with a
             new camera, and that image equals cvrender's for the camera on the grid the
@@ -230,7 +230,11 @@ def case_viewers(folder, sync_playwright):
                                   start_new_session=True)
         run.wait_for("web: 3 viewer(s)")
         seen = len(run.lines)
-        # All its processes at once (the network service holds the socket).
+        # Stalled first (all its processes stopped, its socket unread): the run goes on.
+        os.killpg(killed.pid, signal.SIGSTOP)
+        step = state(first, "step")
+        wait_state(first, f"s.step >= {step + 20}")
+        # Then killed, all its processes at once (the network service holds the socket).
         os.killpg(killed.pid, signal.SIGKILL)
         killed.wait()
         run.wait_for("web: 2 viewer(s)", after=seen)
