@@ -6,19 +6,21 @@ that the browsers are there before the frames they look for; the page resumes it
 
   viewers   access: the page and its socket without the token or with a wrong one are
             refused (and logged), with it the page loads; frames arrive by push and change
-            as steps advance; the frames equal the run's own PNGs of the same steps; a
-            second browser sees the same frame; a third, stalled (stopped) and then
-            killed mid-run, leaves the run going on and finishing normally with all its
-            images; pause in one browser, resume in the other.
-  controls  while held: an out-of-range value and malformed messages change nothing (a
-            message in the page, nothing re-rendered); a drag re-renders the step with a
-            new camera, and that image equals cvrender's for the camera on the grid the
-            run dumped; an opacity change shows in the next frame; the emission rate set
-            in the page reaches the simulation (its log and summary); the colour preset,
-            the field, shading and the image size show in the next frames; single step
-            and resume.
+            as steps advance, with a progress badge while one renders; held at step 100,
+            two browsers show the same frame, equal to the run's own PNG of that step;
+            pause in one browser, resume in the other; a third browser, stalled
+            (stopped) and then killed mid-run, leaves the run going on and finishing
+            normally with all its images.
+  controls  held at step 40: an out-of-range value and malformed messages change nothing
+            (a message in the page, nothing re-rendered); a drag re-renders the step
+            with a new camera, and that image equals cvrender's for the camera on the
+            grid the run dumped; Reset camera gives the original view back and the same
+            drag the same image; a colour range the wrong way round is refused; an
+            opacity change, the colour range, the preset, the field, shading and the
+            image size each show in the next frame; the emission rate set in the page
+            reaches the simulation (its log and summary); single step and resume.
   mpi       2 ranks: only rank 0 serves, and the page's frame is the composited image of
-            both ranks (equal to the run's PNG of that step).
+            both ranks (equal to the 1-rank baseline and to the run's PNG of that step).
 
 Environment (CMake sets it): CVPLUME, CVRENDER, MPIEXEC, CURVILINEAR_WEB_PYTHON (the
 trame virtual environment, which has playwright), CHROMIUM, CURVILINEAR_SOURCE.
@@ -216,6 +218,8 @@ def case_viewers(folder, sync_playwright):
         cv.check(largest <= 2, "the page's frame differs from the run's image of the same step")
         second.click("#resume")
         run.wait_for("web: resumed after step 100")
+        # The progress indicator while a frame renders.
+        first.wait_for_selector("#progress", state="visible", timeout=60000)
         # Pause in one browser, resume in the other: the run holds, both pages say so.
         seen = len(run.lines)
         first.click("#pause")
@@ -294,6 +298,26 @@ def case_controls(folder, sync_playwright):
         print("camera after the drag:", camera, flush=True)
         largest, _ = cv.difference(original, dragged, "before and after the drag")
         cv.check(largest > 20, "the drag did not change the image")
+        # Reset camera: the original view again; then the same drag as before.
+        page.click("#reset")
+        wait_state(page, f"s.frames_shown > {shown}")
+        shown = state(page, "frames_shown")
+        largest, _ = cv.difference(original, frame(page, folder, "reset.png"), "after a reset")
+        cv.check(largest == 0, "Reset camera does not give the original view back")
+        page.mouse.move(x, y)
+        page.mouse.down()
+        page.mouse.move(x + 60, y + 20, steps=5)
+        page.mouse.up()
+        wait_state(page, f"s.frames_shown > {shown}")
+        shown = state(page, "frames_shown")
+        largest, _ = cv.difference(dragged, frame(page, folder, "again.png"), "the same drag")
+        cv.check(largest == 0, "the same drag from the reset view gives another image")
+        # A colour range whose low end is not below its high end: refused.
+        page.evaluate("window.trame.state.set('color_low', 2)")
+        page.wait_for_function("document.querySelector('#message') && document.querySelector"
+                               "('#message').innerText.includes('is not below')", timeout=10000)
+        time.sleep(2.0)
+        cv.check(state(page, "frames_shown") == shown, "a refused range re-rendered the step")
         # The transfer function: three times the opacity.
         page.evaluate("window.trame.state.set('opacity_scale', 3)")
         wait_state(page, f"s.frames_shown > {shown}")
@@ -303,7 +327,8 @@ def case_controls(folder, sync_playwright):
         cv.check(cv.covered(brighter, background()) > cv.covered(dragged, background()),
                  "three times the opacity does not show in the next frame")
         # The other view controls: each shows in the next frame.
-        for name, value, what in (("preset", "Inferno (matplotlib)", "the colour preset"),
+        for name, value, what in (("color_high", 0.5, "the colour range"),
+                                  ("preset", "Inferno (matplotlib)", "the colour preset"),
                                   ("field", "height", "the field shown"),
                                   ("shade", True, "shading"),
                                   ("image_size", 384, "the image size")):

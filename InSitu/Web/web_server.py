@@ -142,10 +142,12 @@ class Controls:
     def set(self, name, values):
         self.update({name: values})
 
-    def update(self, changes):
+    def update(self, changes, removed=()):
         """Several entries in one write: the adaptor sees them at the same step."""
         for name, values in changes.items():
             self.entries[name] = [float(v) for v in values]
+        for name in removed:
+            self.entries.pop(name, None)
         text = "".join(f"{key} = {' '.join(repr(v) for v in vals)}\n"
                        for key, vals in sorted(self.entries.items()))
         temporary = self.path + ".new"
@@ -355,7 +357,9 @@ class Viewer:
 
     def on_field(self, value):
         self.need_frame()
-        self.controls.set("field", [choice(value, self.info["fields"], "field")])
+        # A new field starts with its own range (the script's default for it).
+        self.controls.update({"field": [choice(value, self.info["fields"], "field")]},
+                             removed=["color_range"])
 
     def on_preset(self, value):
         self.need_frame()
@@ -474,6 +478,9 @@ class Viewer:
             s.camera = header["settings"]["camera"]
             s.settings = header["settings"]
             s.paused = bool((header["steering"].get("web_held") or [0])[0])
+            # The range the frame was made with (a new field brings its own).
+            s.color_low, s.color_high = header["settings"]["color_range"]
+            self.accepted.update(color_low=s.color_low, color_high=s.color_high)
             if first:
                 self.adopt(header)
 
