@@ -17,8 +17,9 @@ that the browsers are there before the frames they look for; the page resumes it
             grid the run dumped; Reset camera gives the original view back and the same
             drag the same image; a colour range the wrong way round is refused; an
             opacity change, the colour range, the preset, the field, shading and the
-            image size each show in the next frame; the emission rate set in the page
-            reaches the simulation (its log and summary); single step and resume.
+            image size each show in the next frame; the emission rate and the frame
+            interval set in the page reach the run (its log and summary); single step
+            and resume.
   mpi       2 ranks: only rank 0 serves, and the page's frame is the composited image of
             both ranks (equal to the 1-rank baseline and to the run's PNG of that step).
 
@@ -340,6 +341,9 @@ def case_controls(folder, sync_playwright):
             changed = after.shape != before.shape or cv.difference(before, after, what)[0] > 20
             cv.check(changed, f"{what} does not show in the next frame")
         cv.check(frame(page, folder, "size.png").shape[:2] == (384, 384), "not 384 x 384")
+        # Images every N steps: through the steering channel too (log and summary).
+        page.evaluate("window.trame.state.set('web_every', 5)")
+        run.wait_for("steering: after step 40 web_every = 5")
         # The simulation's own parameter, then one step, then resume.
         page.fill("#parameter_emission_rate", "5")
         page.press("#parameter_emission_rate", "Enter")
@@ -356,6 +360,8 @@ def case_controls(folder, sync_playwright):
              "the summary does not record the page's emission rate")
     cv.check([40, "opacity_scale", 3] in summary["steering_changes"],
              "the summary does not record the page's opacity")
+    cv.check([40, "web_every", 5] in summary["steering_changes"],
+             "the summary does not record the page's frame interval")
     with open(SCENE) as f:
         scene = json.load(f)
     scene["data"]["file"] = dump
