@@ -461,6 +461,7 @@ bool vtkCurvilinearInSituAdaptor::Execute(long long step, double time)
   if (this->UpdateSteering())
   {
     this->LogChanges(step - 1);
+    this->PauseExpired = false;
   }
 
   bool ok = this->RunPipelines(step, time, this->WebFrameDue(step), false);
@@ -507,7 +508,7 @@ bool vtkCurvilinearInSituAdaptor::RunPipelines(long long step, double time, bool
 bool vtkCurvilinearInSituAdaptor::HoldWhilePaused(long long step, double time)
 {
   const bool paused = this->Steering->GetValue("paused", 0.0) != 0.0;
-  if (this->WebAddress.empty() ||
+  if (this->WebAddress.empty() || this->PauseExpired ||
     (!paused &&
       static_cast<long long>(this->Steering->GetValue("web_pause_at_step", -1.0)) != step))
   {
@@ -533,6 +534,12 @@ bool vtkCurvilinearInSituAdaptor::HoldWhilePaused(long long step, double time)
     }
     if (stop)
     {
+      // Nobody resumed: the run goes on, unheld until the steering changes.
+      this->PauseExpired = true;
+      if (this->Rank == 0)
+      {
+        std::cout << "web: nobody resumed within " << timeout << " s" << std::endl;
+      }
       break;
     }
     if (this->UpdateSteering())
@@ -700,6 +707,7 @@ void vtkCurvilinearInSituAdaptor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfSteps: " << this->NumberOfSteps << "\n";
   os << indent << "NumberOfCoProcessedSteps: " << this->NumberOfCoProcessedSteps << "\n";
   os << indent << "PausedAtStep: " << this->PausedAtStep << "\n";
+  os << indent << "PauseExpired: " << this->PauseExpired << "\n";
   os << indent << "InSituSeconds: " << this->InSituSeconds << "\n";
   os << indent << "LastStepSeconds: " << this->LastStepSeconds << "\n";
   os << indent << "LastError: " << this->LastError << "\n";

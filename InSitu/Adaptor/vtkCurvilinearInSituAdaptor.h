@@ -198,7 +198,8 @@ protected:
   /// this step (`force`: all of them, for the web view's frame; `held`: the run holds).
   bool RunPipelines(long long step, double time, bool force, bool held);
   /// Holds the run after the step while the steering entry "paused" is 1, or after the
-  /// step "web_pause_at_step", until "resumes" changes (or paused goes back to 0);
+  /// step "web_pause_at_step", until "resumes" changes (or paused goes back to 0) or
+  /// "pause_timeout" seconds have passed (then no hold until the steering changes);
   /// re-renders the step when another entry changes meanwhile. False when Catalyst failed.
   bool HoldWhilePaused(long long step, double time);
   /// Process 0 prints the entries the last steering update changed.
@@ -219,6 +220,8 @@ protected:
   long long NumberOfSteps = 0;
   long long NumberOfCoProcessedSteps = 0;
   long long PausedAtStep = -1;
+  /// A hold timed out: no more holds until the steering changes.
+  bool PauseExpired = false;
   double InSituSeconds = 0.0;
   double LastStepSeconds = 0.0;
   std::string LastError;

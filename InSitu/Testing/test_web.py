@@ -48,6 +48,8 @@ import cvparaview as cv  # noqa: E402  (image helpers shared with the ParaView t
 SCENE = os.path.join(HERE, "..", "Scripts", "plume_view.json")
 SIZE = 256
 TIMEOUT_S = 150
+#: Every run started, ended at exit whatever happened (a failed check leaves it held).
+RUNS = []
 
 
 def import_playwright():
@@ -94,6 +96,7 @@ class Run:
                             *extra]
         self.process = subprocess.Popen(command, stdout=subprocess.PIPE,
                                         stderr=subprocess.STDOUT, text=True)
+        RUNS.append(self.process)
         self.lines = []
         self.reader = threading.Thread(target=self.read, daemon=True)
         self.reader.start()
@@ -408,8 +411,19 @@ def main():
         cv.skip("no display (run under xvfb-run)")
     chromium()
     sync_playwright = import_playwright()
-    with tempfile.TemporaryDirectory(prefix=f"web-{case}-") as folder:
-        globals()["case_" + case](folder, sync_playwright)
+    try:
+        with tempfile.TemporaryDirectory(prefix=f"web-{case}-") as folder:
+            globals()["case_" + case](folder, sync_playwright)
+    finally:
+        for process in RUNS:
+            if process.poll() is None:
+                # SIGTERM first: mpiexec passes it on to its ranks.
+                process.terminate()
+                try:
+                    process.wait(timeout=10)
+                except subprocess.TimeoutExpired:
+                    process.kill()
+                    process.wait()
     print("PASS", flush=True)
 
 
