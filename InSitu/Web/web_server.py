@@ -196,7 +196,7 @@ class Viewer:
     # --- state and page ----------------------------------------------------------------
     def init_state(self):
         s = self.state
-        s.trame__title = "cvplume: live view"
+        s.trame__title = "Curvilinear Volume: live view"
         s.frame = ""
         s.step, s.sim_time, s.frame_seconds, s.frames_shown = 0, 0.0, 0.0, 0
         s.rendering, s.rendering_step, s.paused, s.viewers, s.message = False, 0, False, 0, ""
