@@ -284,8 +284,8 @@ int main(int argc, char** argv)
   }
   std::vector<Change> changes;
   // The transfer function's entries and the frame interval, as they start out.
-  std::vector<std::pair<std::string, double>> view = { { "opacity_scale", 1.0 },
-    { "tf_preset", 0.0 }, { "web_every", 10.0 } };
+  std::vector<std::pair<std::string, double>> view = { { "web_opacity_scale", 1.0 },
+    { "web_tf_preset", 0.0 }, { "web_every", 10.0 } };
   if (insitu)
   {
     Steer(insitu, model, 0, rank, changes);

@@ -18,8 +18,8 @@ that the browsers are there before the frames they look for; the page resumes it
             drag the same image; a colour range the wrong way round is refused; an
             opacity change, the colour range, the preset, the field, shading and the
             image size each show in the next frame; the emission rate and the frame
-            interval set in the page reach the run (its log and summary); single step
-            and resume.
+            interval set in the page reach the run (its log and summary), and the
+            emission shows in the run's image of step 42; single step and resume.
   mpi       2 ranks: only rank 0 serves, and the page's frame is the composited image of
             both ranks (equal to the 1-rank baseline and to the run's PNG of that step).
 
@@ -257,7 +257,7 @@ def case_controls(folder, sync_playwright):
     dump = os.path.join(folder, "step40.vts")
     # Held after step 1 (until the page resumes) and again after step 40, which has a
     # frame; the run's grid of step 40 dumped.
-    run = Run(folder, steps=42, every=40, extra=["--dump", "40", dump],
+    run = Run(folder, steps=42, every=42, extra=["--dump", "40", dump],
               steering="web_every = 40\nweb_pause_at_step = 40\n")
     with sync_playwright() as p:
         page = open_page(launch(p), run.url)
@@ -285,7 +285,7 @@ def case_controls(folder, sync_playwright):
         log = run.log()
         cv.check(re.search(r"refused a control: opacity scale: 1e\+?0?9|1000000000", log),
                  "the out-of-range value was not logged")
-        cv.check("steering: after step 40 opacity_scale" not in log,
+        cv.check("steering: after step 40 web_opacity_scale" not in log,
                  "a refused value reached the steering channel")
         # A drag: the step again, seen from elsewhere.
         box = page.locator("#frame").bounding_box()
@@ -295,7 +295,7 @@ def case_controls(folder, sync_playwright):
         page.mouse.move(x + 60, y + 20, steps=5)
         page.mouse.up()
         wait_state(page, f"s.frames_shown > {shown}")
-        run.wait_for("steering: after step 40 camera_position")
+        run.wait_for("steering: after step 40 web_camera_position")
         dragged = frame(page, folder, "dragged.png")
         camera = state(page, "camera")
         shown = state(page, "frames_shown")
@@ -327,7 +327,7 @@ def case_controls(folder, sync_playwright):
         wait_state(page, f"s.frames_shown > {shown}")
         shown = state(page, "frames_shown")
         brighter = frame(page, folder, "opacity.png")
-        run.wait_for("steering: after step 40 opacity_scale = 3")
+        run.wait_for("steering: after step 40 web_opacity_scale = 3")
         cv.check(cv.covered(brighter, background()) > cv.covered(dragged, background()),
                  "three times the opacity does not show in the next frame")
         # The other view controls: each shows in the next frame.
@@ -361,10 +361,23 @@ def case_controls(folder, sync_playwright):
              "the simulation did not take the emission rate from the page")
     cv.check([40, "emission_rate", 5] in summary["steering_changes"],
              "the summary does not record the page's emission rate")
-    cv.check([40, "opacity_scale", 3] in summary["steering_changes"],
+    cv.check([40, "web_opacity_scale", 3] in summary["steering_changes"],
              "the summary does not record the page's opacity")
     cv.check([40, "web_every", 5] in summary["steering_changes"],
              "the summary does not record the page's frame interval")
+    # The emission rate shows in the run's own image of step 42 (the page's view controls
+    # steer the page's view only): brighter than an unsteered run's near the source.
+    unsteered = os.path.join(folder, "unsteered")
+    os.mkdir(unsteered)
+    done = cv.run_with_display([os.environ["CVPLUME"], "--steps", "42", "--every", "42",
+                                "--size", str(SIZE), str(SIZE), "--output", unsteered],
+                               dict(os.environ), TIMEOUT_S, "cvplume")
+    cv.check(done.returncode == 0, f"the unsteered run failed: {done.stdout[-2000:]}")
+    steered = cv.read_png(os.path.join(folder, "plume_000042.png"))
+    plain = cv.read_png(os.path.join(unsteered, "plume_000042.png"))
+    brighter = int(((steered - plain).sum(axis=2) > 10 / 255).sum())
+    print(f"step 42: {brighter} pixels brighter than unsteered by more than 10/255", flush=True)
+    cv.check(brighter > 50, "the page's emission rate does not show in the next images")
     with open(SCENE) as f:
         scene = json.load(f)
     scene["data"]["file"] = dump

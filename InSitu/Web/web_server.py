@@ -324,8 +324,9 @@ class Viewer:
 
     def set_camera(self, camera):
         self.camera = camera
-        changes = {"camera_" + key: camera[key] for key in ("position", "focal_point", "view_up")}
-        self.controls.update(dict(changes, camera_view_angle=[camera["view_angle"]]))
+        changes = {"web_camera_" + key: camera[key]
+                   for key in ("position", "focal_point", "view_up")}
+        self.controls.update(dict(changes, web_camera_view_angle=[camera["view_angle"]]))
 
     def resumes(self):
         return [self.controls.entries.get("resumes", [0])[0] + 1]
@@ -358,15 +359,15 @@ class Viewer:
     def on_field(self, value):
         self.need_frame()
         # A new field starts with its own range (the script's default for it).
-        self.controls.update({"field": [choice(value, self.info["fields"], "field")]},
-                             removed=["color_range"])
+        self.controls.update({"web_field": [choice(value, self.info["fields"], "field")]},
+                             removed=["web_color_range"])
 
     def on_preset(self, value):
         self.need_frame()
-        self.controls.set("tf_preset", [choice(value, self.info["presets"], "colours")])
+        self.controls.set("web_tf_preset", [choice(value, self.info["presets"], "colours")])
 
     def on_opacity_scale(self, value):
-        self.controls.set("opacity_scale", [number(value, 0.01, 100, "opacity scale")])
+        self.controls.set("web_opacity_scale", [number(value, 0.01, 100, "opacity scale")])
 
     def on_color_low(self, value):
         self.set_range(number(value, -1e30, 1e30, "range from"), self.state.color_high)
@@ -378,17 +379,17 @@ class Viewer:
         low, high = number(low, -1e30, 1e30, "range from"), number(high, -1e30, 1e30, "range to")
         if not low < high:
             raise Refused(f"colour range: {low:g} is not below {high:g}")
-        self.controls.set("color_range", [low, high])
+        self.controls.set("web_color_range", [low, high])
 
     def on_shade(self, value):
         if not isinstance(value, bool):
             raise Refused(f"shading: {value!r} is not on or off")
-        self.controls.set("shade", [int(value)])
+        self.controls.set("web_shade", [int(value)])
 
     def on_image_size(self, value):
         if value not in SIZES or isinstance(value, bool):
             raise Refused(f"image size: {value!r} is not one of {SIZES}")
-        self.controls.set("image_size", [value, value])
+        self.controls.set("web_image_size", [value, value])
 
     def on_web_every(self, value):
         self.controls.set("web_every", [number(value, 1, 100000, "frame every", integer=True)])

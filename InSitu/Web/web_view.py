@@ -40,7 +40,7 @@ from paraview.simple import (ColorBy, CreateView, GetColorTransferFunction,
 from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 
-#: Transfer function presets the page offers, by index (the steering entry tf_preset).
+#: Transfer function presets the page offers, by index (the steering entry web_tf_preset).
 #: "Scene" is the scene file's own colours; the others are ParaView's presets.
 PRESETS = ["Scene", "Viridis (matplotlib)", "Inferno (matplotlib)", "Cool to Warm",
            "Grayscale"]
@@ -164,7 +164,8 @@ class Server:
 
 
 class Controls:
-    """The page's controls as the steering entries carry them, applied to the view."""
+    """The page's controls as the steering entries carry them (web_*, so that they steer
+    this view and no other script's), applied to the view."""
 
     def __init__(self):
         self.fields = None
@@ -188,18 +189,18 @@ class Controls:
             got = self.values(steering, name)
             return got if got is not None and len(got) == count else fallback
 
-        field = self.fields[min(int(get("field", 1, [0])[0]), len(self.fields) - 1)]
-        preset = PRESETS[min(int(get("tf_preset", 1, [0])[0]), len(PRESETS) - 1)]
+        field = self.fields[min(int(get("web_field", 1, [0])[0]), len(self.fields) - 1)]
+        preset = PRESETS[min(int(get("web_tf_preset", 1, [0])[0]), len(PRESETS) - 1)]
         settings = {
             "field": field, "preset": preset,
-            "opacity_scale": get("opacity_scale", 1, [1.0])[0],
-            "color_range": get("color_range", 2, default_range(field)),
-            "shade": int(get("shade", 1, [0])[0]),
-            "size": [int(v) for v in get("image_size", 2, self.default_size())],
-            "camera": {"position": get("camera_position", 3, self.camera["position"]),
-                       "focal_point": get("camera_focal_point", 3, self.camera["focal_point"]),
-                       "view_up": get("camera_view_up", 3, self.camera["view_up"]),
-                       "view_angle": get("camera_view_angle", 1,
+            "opacity_scale": get("web_opacity_scale", 1, [1.0])[0],
+            "color_range": get("web_color_range", 2, default_range(field)),
+            "shade": int(get("web_shade", 1, [0])[0]),
+            "size": [int(v) for v in get("web_image_size", 2, self.default_size())],
+            "camera": {"position": get("web_camera_position", 3, self.camera["position"]),
+                       "focal_point": get("web_camera_focal_point", 3, self.camera["focal_point"]),
+                       "view_up": get("web_camera_view_up", 3, self.camera["view_up"]),
+                       "view_angle": get("web_camera_view_angle", 1,
                                          [self.camera["view_angle"]])[0]},
         }
         self.set_view(settings)
