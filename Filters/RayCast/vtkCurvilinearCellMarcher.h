@@ -391,7 +391,7 @@ private:
     {
       if (this->Settings.Blend != vtkCurvilinearRayCaster::COMPOSITE_BLEND)
       {
-        this->TakeExtreme(this->Walk.Values[0], result);
+        result.TakeExtreme(this->Walk.Values[0], this->Settings.Blend);
         return false;
       }
       return this->Integrator.Constant(this->Walk.Values[0], length, result);
@@ -427,15 +427,15 @@ private:
     {
       const int samples = std::max(
         2, static_cast<int>(std::min(1e4, std::ceil(length / this->Integration.MaximumStep))));
-      this->TakeExtreme(s0, result);
-      this->TakeExtreme(s1, result);
+      result.TakeExtreme(s0, this->Settings.Blend);
+      result.TakeExtreme(s1, this->Settings.Blend);
       for (int n = 0; n < samples; ++n)
       {
         bool found;
         const Vec3 r = positionAt((n + 0.5) / samples, found);
         if (found)
         {
-          this->TakeExtreme(scalar.Evaluate(r), result);
+          result.TakeExtreme(scalar.Evaluate(r), this->Settings.Blend);
         }
       }
       return false;
@@ -455,22 +455,6 @@ private:
     this->LastIntegrals = table.At(s1);
     return this->Integrator.Trilinear(
       s0, i0, s1, this->LastIntegrals, length, scalarAt, gradientAt, pointAt, result);
-  }
-
-  void TakeExtreme(double s, Accumulator& result) const
-  {
-    if (std::isnan(s))
-    {
-      return;
-    }
-    const bool better = this->Settings.Blend == vtkCurvilinearRayCaster::MAXIMUM_INTENSITY_BLEND
-      ? s > result.Extreme
-      : s < result.Extreme;
-    if (better)
-    {
-      result.Extreme = s;
-    }
-    result.HasExtreme = true;
   }
 
   const GridT& FrameGrid;

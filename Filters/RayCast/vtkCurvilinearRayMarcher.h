@@ -88,6 +88,24 @@ struct Accumulator
   double DepthColorError[3] = { 0.0, 0.0, 0.0 };
   double LeftOut = 0.0;
 
+  /// Keeps s if it is the most extreme value so far (maximum or minimum intensity); NaN
+  /// values are skipped.
+  void TakeExtreme(double s, BlendMode blend)
+  {
+    if (std::isnan(s))
+    {
+      return;
+    }
+    const bool better = blend == vtkCurvilinearRayCaster::MAXIMUM_INTENSITY_BLEND
+      ? s > this->Extreme
+      : s < this->Extreme;
+    if (better)
+    {
+      this->Extreme = s;
+    }
+    this->HasExtreme = true;
+  }
+
   void Reset(BlendMode blend)
   {
     this->Color[0] = this->Color[1] = this->Color[2] = this->Alpha = 0.0;
@@ -237,14 +255,7 @@ private:
     }
     if (this->Settings.Blend != vtkCurvilinearRayCaster::COMPOSITE_BLEND)
     {
-      const bool better = this->Settings.Blend == vtkCurvilinearRayCaster::MAXIMUM_INTENSITY_BLEND
-        ? s > result.Extreme
-        : s < result.Extreme;
-      if (better)
-      {
-        result.Extreme = s;
-      }
-      result.HasExtreme = true;
+      result.TakeExtreme(s, this->Settings.Blend);
       return false;
     }
     const double a = this->Transfer.Opacity.Evaluate(s)[0];
