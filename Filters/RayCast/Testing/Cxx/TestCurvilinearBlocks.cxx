@@ -76,6 +76,34 @@ bool CheckOrder(vtkCurvilinearRayCaster* caster, vtkCamera* camera, const std::v
   return Expect(
     !image.empty() && worst < 1e-5, std::string(name) + ": slabs composited in depth order");
 }
+
+/**
+ * Renders each configured rank caster's fragments and composites them with `joint` (as
+ * rank 0 would); returns the composited image, empty when a step failed.
+ */
+std::vector<float> CompositeRanks(vtkCurvilinearRayCaster* joint,
+  const std::vector<vtkSmartPointer<vtkCurvilinearRayCaster>>& ranks)
+{
+  std::vector<vtkIdTypeArray*> offsets;
+  std::vector<vtkDoubleArray*> fragments;
+  for (const auto& rank : ranks)
+  {
+    rank->FragmentOutputOn();
+    if (!Expect(rank->Render(), "a rank renders its fragments"))
+    {
+      return {};
+    }
+    offsets.push_back(rank->GetFragmentOffsets());
+    fragments.push_back(rank->GetFragments());
+  }
+  if (!Expect(joint->CompositeFragments(offsets, fragments), "the ranks' fragments composite"))
+  {
+    return {};
+  }
+  vtkFloatArray* composited = joint->GetImage();
+  return std::vector<float>(
+    composited->GetPointer(0), composited->GetPointer(0) + composited->GetNumberOfValues());
+}
 } // namespace
 
 int TestCurvilinearBlocks(int, char*[])
@@ -110,8 +138,6 @@ int TestCurvilinearBlocks(int, char*[])
     caster->SetBlendMode(blend);
     const std::vector<float> together = RenderImage(caster);
     std::vector<vtkSmartPointer<vtkCurvilinearRayCaster>> ranks;
-    std::vector<vtkIdTypeArray*> offsets;
-    std::vector<vtkDoubleArray*> fragments;
     for (vtkStructuredGrid* slab : { green.Get(), blue.Get(), red.Get() })
     {
       auto rank = vtkSmartPointer<vtkCurvilinearRayCaster>::New();
@@ -122,21 +148,15 @@ int TestCurvilinearBlocks(int, char*[])
       rank->SetEarlyTerminationThreshold(1.0);
       rank->SetSampleDistance(0.07);
       rank->SetBlendMode(blend);
-      rank->FragmentOutputOn();
-      ok &= Expect(rank->Render(), "a rank renders its fragments");
-      offsets.push_back(rank->GetFragmentOffsets());
-      fragments.push_back(rank->GetFragments());
       ranks.push_back(rank);
     }
-    ok &= Expect(caster->CompositeFragments(offsets, fragments), "fragments composite");
-    vtkFloatArray* composited = caster->GetImage();
-    const std::vector<float> fromFragments(
-      composited->GetPointer(0), composited->GetPointer(0) + composited->GetNumberOfValues());
+    const std::vector<float> fromFragments = CompositeRanks(caster, ranks);
     double rmse, largest;
     Compare(fromFragments, together, rmse, largest);
     std::cout << (blend ? "maximum" : "composite") << ": fragments of three casters against one "
               << "caster with three blocks, largest difference " << largest << "\n";
-    ok &= Expect(largest < 1e-6, "fragments composite to the joint image");
+    ok &=
+      Expect(!fromFragments.empty() && largest < 1e-6, "fragments composite to the joint image");
   }
   caster->SetBlendMode(vtkCurvilinearRayCaster::COMPOSITE_BLEND);
   double rmse, largest;
@@ -175,28 +195,20 @@ int TestCurvilinearBlocks(int, char*[])
 
   // The same blocks on six "ranks", each a caster of its own keeping fragments.
   std::vector<vtkSmartPointer<vtkCurvilinearRayCaster>> ranks;
-  std::vector<vtkIdTypeArray*> offsets;
-  std::vector<vtkDoubleArray*> fragments;
   for (unsigned int piece = 0; piece < pieces->GetNumberOfBlocks(); ++piece)
   {
     auto rank = vtkSmartPointer<vtkCurvilinearRayCaster>::New();
     scene.Configure(rank, 96);
     rank->SetInputData(pieces->GetBlock(piece));
     rank->SetSampleDistance(4.0);
-    rank->FragmentOutputOn();
-    ok &= Expect(rank->Render(), "a rank renders its block's fragments");
-    offsets.push_back(rank->GetFragmentOffsets());
-    fragments.push_back(rank->GetFragments());
     ranks.push_back(rank);
   }
-  ok &= Expect(whole->CompositeFragments(offsets, fragments), "the ranks' fragments composite");
-  vtkFloatArray* composited = whole->GetImage();
-  const std::vector<float> fromRanks(
-    composited->GetPointer(0), composited->GetPointer(0) + composited->GetNumberOfValues());
+  const std::vector<float> fromRanks = CompositeRanks(whole, ranks);
   Compare(fromRanks, wholeImage, rmse, largest);
   std::cout << "example grid on 6 ranks against the whole grid: RMSE " << rmse * 255
             << "/255, largest " << largest * 255 << "/255\n";
   // Compositing fragments regroups the same products in another order: rounding only.
-  ok &= Expect(largest < 1e-6, "ranks' fragments composite to the whole grid's image");
+  ok &= Expect(
+    !fromRanks.empty() && largest < 1e-6, "ranks' fragments composite to the whole grid's image");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
