@@ -274,6 +274,13 @@ int main(int argc, char* argv[])
         << ", \"face_tests\": " << stats.FaceTests << ", \"all_face_tests\": " << stats.AllFaceTests
         << ", \"sub_pieces\": " << stats.SubPieces << ", \"evaluations\": " << stats.Evaluations
         << ", \"shaded_samples\": " << stats.ShadedSamples << "},\n"
+        << "  \"stage_thread_s\": {";
+    for (int k = 0; k < vtkCurvilinearRayCaster::Statistics::NumberOfStages; ++k)
+    {
+      out << (k ? ", " : "") << "\"" << vtkCurvilinearRayCaster::GetStageName(k)
+          << "\": " << stats.StageSeconds[k];
+    }
+    out << "},\n"
         << "  \"estimated_error\": {\"rmse\": " << stats.EstimatedRMSE
         << ", \"max\": " << stats.EstimatedMaximum << ", \"table\": " << stats.TableError << "},\n"
         << "  \"tolerance\": " << caster->GetTolerance() << ",\n"

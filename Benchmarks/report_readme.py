@@ -213,4 +213,9 @@ def scaling(results, charts):
     if charts.get("image"):
         out += ["![time against image size](%s)" % charts["image"], ""]
     out += report_tables.scaling_tables(results) + ["", report_tables.scaling_text(results), ""]
+    stages = report_tables.stage_table(results)
+    if stages:
+        out += ["Where the time goes (thread time per stage, measured on every 16th ray and "
+                "scaled to all; the threads' wall time, so a loaded machine's preemption counts "
+                "too):", ""] + stages + [""]
     return out

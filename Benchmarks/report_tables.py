@@ -113,6 +113,32 @@ def scaling_tables(results):
     return rows
 
 
+STAGES = ("rays", "first_sample", "walk", "colour", "shading", "fixed_steps")
+
+
+def stage_table(results):
+    """Where a frame's time goes (cvrender --stats stage_thread_s, the median repetition
+    by render time): thread milliseconds per stage and their share."""
+    rows = ["| grid | image | step | render s | " + " | ".join(
+        "%s ms (share)" % stage.replace("_", " ") for stage in STAGES) + " |",
+        "|---|---|---|---|" + "---|" * len(STAGES)]
+    for case in results.raw["scaling"]:
+        stats = sorted((rep["stats"] for rep in case["repetitions"]
+                        if rep.get("stats") and "stage_thread_s" in rep["stats"]),
+                       key=lambda s: s["time_s"]["render"])
+        if not stats:
+            continue
+        median = stats[len(stats) // 2]
+        stages = median["stage_thread_s"]
+        total = sum(stages.values()) or 1.0
+        rows.append("| %s | %d | %s | %s | %s |" % (
+            "x".join(map(str, case["dimensions"])), case["size"], case["step_mode"],
+            fmt(median["time_s"]["render"]),
+            " | ".join("%.0f (%.0f%%)" % (1e3 * stages[k], 100 * stages[k] / total)
+                       for k in STAGES)))
+    return rows if len(rows) > 2 else []
+
+
 def scaling_text(results):
     """How time and work grow with the grid at 512 x 512, automatic and fixed step."""
     cases = [c for c in results.raw["scaling"]

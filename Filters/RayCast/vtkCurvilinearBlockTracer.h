@@ -181,16 +181,19 @@ private:
     SampleMarcher(const GridT& grid, const BlockFrame& frame, const TransferFunction& transfer,
       MarchCounters& counters)
       : Implementation(grid, *frame.BrickSet, transfer, frame.Settings, frame.Strategy, counters)
+      , Stages(counters.Stages)
     {
     }
     bool March(const BlockRay& ray, const RayInterval& interval, Accumulator& result) override
     {
+      this->Stages.Switch(Stage::FixedSteps);
       return this->Implementation.March(
         ray.Ray.GridOrigin, ray.Ray.GridDirection, interval, ray.Spans, result);
     }
 
   private:
     RayMarcher<GridT> Implementation;
+    StageClock& Stages;
   };
 
   /**
@@ -208,12 +211,14 @@ private:
       : Walk(frameGrid, grid, *frame.BrickSet, frame.VisibleBrickBits, frame.Integration,
           frame.Settings, counters)
       , Samples(grid, *frame.BrickSet, transfer, frame.Settings, frame.Strategy, counters)
+      , Stages(counters.Stages)
     {
     }
     bool March(const BlockRay& ray, const RayInterval& interval, Accumulator& result) override
     {
       if (interval.Uncovered || ray.NearFolds)
       {
+        this->Stages.Switch(Stage::FixedSteps);
         return this->Samples.March(
           ray.Ray.GridOrigin, ray.Ray.GridDirection, interval, ray.Spans, result);
       }
@@ -223,6 +228,7 @@ private:
   private:
     CellMarcher<GridT> Walk;
     RayMarcher<GridT> Samples;
+    StageClock& Stages;
   };
 
   void BinBricks()

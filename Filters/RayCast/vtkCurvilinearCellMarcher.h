@@ -156,7 +156,7 @@ public:
     , Counters(counters)
     , Walk(frameGrid, counters.Walk)
     , Locator(grid, bricks, vtkCurvilinearRayCaster::CELL_WALK, counters.Locator)
-    , Integrator(integration, counters.Integration)
+    , Integrator(integration, counters.Integration, counters.Stages)
   {
   }
 
@@ -177,10 +177,12 @@ public:
     {
       return false;
     }
+    this->Counters.Stages.Switch(Stage::FirstSample);
     if (!this->Enter(interval, *span))
     {
       return false;
     }
+    this->Counters.Stages.Switch(Stage::Walk);
     long long pieces = 0;
     int standing = 0; // pieces in a row that did not advance (rays through edges)
     int failures = 0; // exits not found in a row
@@ -208,10 +210,12 @@ public:
         continue;
       }
       failures = 0;
+      this->Counters.Stages.Switch(Stage::Colour);
       if (this->Piece(this->Walk.Entry.T, std::min(this->Walk.Exit.T, tEnd), result))
       {
         return true;
       }
+      this->Counters.Stages.Switch(Stage::Walk);
       const double t = this->Walk.Exit.T;
       if (t >= tEnd)
       {
@@ -351,6 +355,8 @@ private:
   bool JumpTo(double t, long long hint, bool inside)
   {
     ++this->Counters.Jumps;
+    const Stage stage = this->Counters.Stages.Now();
+    this->Counters.Stages.Switch(Stage::FirstSample);
     const FramedRay& ray = *this->Ray;
     this->Locator.Restart(hint);
     if (!this->Locator.Locate(ray.GridOrigin + t * ray.GridDirection))
@@ -358,6 +364,7 @@ private:
       return false;
     }
     this->Walk.EnterAround(this->Locator.Ijk, this->Locator.R, t, inside ? t : this->Position);
+    this->Counters.Stages.Switch(stage);
     return true;
   }
 

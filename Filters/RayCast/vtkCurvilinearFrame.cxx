@@ -20,6 +20,7 @@ void FrameCounters::Add(const FrameCounters& other)
   this->March.Jumps += other.March.Jumps;
   this->March.Walk.Add(other.March.Walk);
   this->March.Integration.Add(other.March.Integration);
+  this->March.Stages.Add(other.March.Stages);
   this->EstimateSquares += other.EstimateSquares;
   this->EstimateMaximum = std::max(this->EstimateMaximum, other.EstimateMaximum);
   this->March.Locator.CellsVisited += other.March.Locator.CellsVisited;
@@ -186,6 +187,19 @@ private:
       return;
     }
     ++scratch.Counters.Rays;
+    StageClock& stages = scratch.Counters.March.Stages;
+    stages.StartRay(StageClock::Sampled(i, j));
+    this->RenderRay(tile, i, j, scratch);
+    stages.EndRay();
+  }
+
+  /// RenderPixel's work on the pixel's ray, once its image values are cleared.
+  void RenderRay(int tile, int i, int j, Scratch& scratch)
+  {
+    const RayCamera& camera = this->Settings.Camera;
+    const std::size_t pixel = static_cast<std::size_t>(j) * camera.Width + i;
+    float* rgba = this->Image + 4 * pixel;
+    float* error = this->Settings.ErrorImage ? this->Settings.ErrorImage + 4 * pixel : nullptr;
     Vec3 origin, direction;
     camera.Ray(i, j, origin, direction);
     const double tNear = camera.Parallel
@@ -231,6 +245,7 @@ private:
         result.Reset(this->Settings.Blend);
       }
       const bool opaque = scratch.Marchers[stretch.Block]->March(ray, interval, result);
+      scratch.Counters.March.Stages.Switch(Stage::Rays);
       if (result.Aborted)
       {
         // Told by the marcher, not read again: the flag may have been cleared since.

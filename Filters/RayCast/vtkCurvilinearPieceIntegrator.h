@@ -95,9 +95,11 @@ constexpr int MaximumBreakCuts = 10;
 class PieceIntegrator
 {
 public:
-  PieceIntegrator(const IntegrationSettings& settings, IntegrationCounters& counters)
+  PieceIntegrator(
+    const IntegrationSettings& settings, IntegrationCounters& counters, StageClock& stages)
     : Settings(settings)
     , Counters(counters)
+    , Stages(stages)
   {
   }
 
@@ -142,7 +144,9 @@ public:
     {
       if (shaded)
       {
+        this->Stages.Switch(Stage::Shading);
         this->Light(gradient(theta), point(theta), out);
+        this->Stages.Switch(Stage::Colour);
       }
     };
     Part* stack = this->Stack;
@@ -451,6 +455,7 @@ private:
 
   const IntegrationSettings& Settings;
   IntegrationCounters& Counters;
+  StageClock& Stages;
   /// The parts still to integrate. A member, not a local: a Part's members initialise
   /// themselves, and a local array of them cost a 6 kB fill per piece (7% of a frame).
   mutable Part Stack[MaximumDepth + MaximumBreakCuts + 2];

@@ -186,6 +186,15 @@ void CountInto(
   stats.SubPieces = counters.March.Integration.SubPieces;
   stats.Evaluations = counters.March.Integration.Evaluations;
   stats.ShadedSamples = counters.March.Integration.Shaded;
+  const StageClock& stages = counters.March.Stages;
+  static_assert(
+    StageCount == vtkCurvilinearRayCaster::Statistics::NumberOfStages, "one time per stage");
+  const double scale =
+    stages.TimedRays > 0 ? static_cast<double>(counters.Rays) / stages.TimedRays : 0.0;
+  for (int k = 0; k < StageCount; ++k)
+  {
+    stats.StageSeconds[k] = std::max(0.0, scale * stages.Seconds[k]);
+  }
   stats.EstimatedRMSE = 255.0 * std::sqrt(counters.EstimateSquares / values);
   stats.EstimatedMaximum = 255.0 * counters.EstimateMaximum;
 }
@@ -241,6 +250,14 @@ struct vtkCurvilinearRayCaster::Internals
 };
 
 vtkStandardNewMacro(vtkCurvilinearRayCaster);
+
+//------------------------------------------------------------------------------
+const char* vtkCurvilinearRayCaster::GetStageName(int stage)
+{
+  static const char* const names[Statistics::NumberOfStages] = { "rays", "first_sample", "walk",
+    "colour", "shading", "fixed_steps" };
+  return stage >= 0 && stage < Statistics::NumberOfStages ? names[stage] : nullptr;
+}
 
 //------------------------------------------------------------------------------
 vtkCurvilinearRayCaster::vtkCurvilinearRayCaster()

@@ -334,7 +334,15 @@ public:
     double EstimatedRMSE = 0.0;  // the error estimate over the image, in 1/255
     double EstimatedMaximum = 0.0;
     double TableError = 0.0; // relative error of the pre-integration tables
+    /// Thread seconds spent in each stage of the rays (GetStageName), measured on every
+    /// 16th ray and scaled to all: how a frame's work divides, so that a regression shows
+    /// where it is. Their sum is the rays' share of RenderSeconds times the threads.
+    static constexpr int NumberOfStages = 6;
+    double StageSeconds[NumberOfStages] = {};
   };
+  /// The name of stage k of Statistics::StageSeconds ("rays", "first_sample", "walk",
+  /// "colour", "shading", "fixed_steps"); null outside 0 .. NumberOfStages - 1.
+  static const char* GetStageName(int stage);
   const Statistics& GetStatistics() const { return this->LastStatistics; }
 
 protected:

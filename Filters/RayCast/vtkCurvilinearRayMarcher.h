@@ -69,6 +69,7 @@ struct MarchCounters
   LocatorCounters Locator;
   WalkCounters Walk;
   IntegrationCounters Integration;
+  StageClock Stages;
 };
 
 /// What a ray has gathered so far: composited colour and opacity, or the extreme value.

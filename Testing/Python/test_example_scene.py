@@ -20,4 +20,12 @@ for count in ("rays", "samples", "rays_terminated_early", "cells_visited"):
     check(count in stats["counts"], f"missing count {count}")
 check(stats["counts"]["rays"] == 512 * 512, "one ray per pixel")
 check(stats["counts"]["samples"] > 0, "no samples taken")
+stages = stats["stage_thread_s"]
+names = ("rays", "first_sample", "walk", "colour", "shading", "fixed_steps")
+check(sorted(stages) == sorted(names), f"stages {sorted(stages)}")
+check(all(seconds >= 0 for seconds in stages.values()), f"negative stage time in {stages}")
+# The cell walk integrates every ray of this unshaded grid without folds: walk and colour
+# take time, shading and fixed steps none.
+check(stages["walk"] > 0 and stages["colour"] > 0, f"walk or colour untimed: {stages}")
+check(stages["shading"] == 0 and stages["fixed_steps"] == 0, f"stages not used timed: {stages}")
 print("example scene: coverage %.1f%%, %d samples" % (100 * covered, stats["counts"]["samples"]))
