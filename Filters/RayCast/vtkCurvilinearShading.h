@@ -73,13 +73,36 @@ struct Shading
       {
         const Vec3 h = Normalized(l + this->ToViewer);
         const double nh = std::fabs(Dot(n, h));
-        const double s = this->Specular * std::pow(nh, this->SpecularPower);
+        const double s = this->Specular * Power(nh, this->SpecularPower);
         for (int c = 0; c < 3; ++c)
         {
           specular[c] += s * light.Specular[c];
         }
       }
     }
+  }
+
+  /**
+   * x^power for x in [0, 1]: by squaring where the power is a whole number up to 1024 (as
+   * specular powers mostly are; std::pow was a tenth of a shaded frame), else std::pow.
+   */
+  static double Power(double x, double power)
+  {
+    if (!(power >= 0.0 && power <= 1024.0 && power == std::floor(power)))
+    {
+      return std::pow(x, power);
+    }
+    double result = 1.0;
+    for (unsigned n = static_cast<unsigned>(power); n != 0;)
+    {
+      if (n & 1u)
+      {
+        result *= x;
+      }
+      n >>= 1;
+      x = n != 0 ? x * x : x;
+    }
+    return result;
   }
 
   /// Shades colour at point p with world gradient g (see Factors).
