@@ -4,7 +4,8 @@
 #
 # Built against ParaView 5.11's bundled VTK (Debian's paraview-dev). The VTK modules
 # under Filters/ and Data/ are scanned and built here; the ParaView plugin under Plugin/
-# wraps them. Command-line tools live in Apps/, integration tests in Testing/.
+# wraps them. Command-line tools live in Apps/ (the floor benchmark's in Benchmarks/Floor/),
+# integration tests in Testing/.
 cmake_minimum_required(VERSION 3.16)
 project(CurvilinearVolume VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -61,6 +62,7 @@ file(WRITE "${CMAKE_BINARY_DIR}/python/curvilinear_volume/__init__.py"
   "\"\"\"Curvilinear Volume: direct ray casting of vtkStructuredGrid (VTK modules).\"\"\"\n")
 
 add_subdirectory(Apps)
+add_subdirectory(Benchmarks/Floor)
 add_subdirectory(Data)
 
 # The ParaView plugin (Plugin/), built into lib/paraview-5.11/plugins/CurvilinearVolumePlugin.
