@@ -48,7 +48,9 @@ def readme(results, charts, tables_name):
         "[%s](%s). Raw numbers: [results/results.json](results/results.json). The "
         "tolerance sweep per scene (time against true error and the renderer's own "
         "estimate, `Benchmarks/tolerance_sweep.py`): "
-        "[results/tolerance_sweep.md](results/tolerance_sweep.md)." % (
+        "[results/tolerance_sweep.md](results/tolerance_sweep.md). Our time per sample "
+        "beside a plain regular-grid march of as many samples (the floor of issue 12, "
+        "`Benchmarks/floor_benchmark.py`): [results/floor.md](results/floor.md)." % (
             tables_name, tables_name),
         "",
         "## Machine",

@@ -3,11 +3,13 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The benchmark in one command: set up what is missing, build, run every measurement
 # (Benchmarks/run_benchmarks.py: our ray caster beside ParaView's built-in volume mappers,
-# scaling, Table 4.1) under Xvfb, the tolerance sweep (Benchmarks/tolerance_sweep.py), then
-# regenerate Benchmarks/README.md, its tables and charts (Benchmarks/report.py). The full run is budgeted to about 70 minutes on the
-# shared 2-core machine (run_benchmarks.py --budget-minutes; what it leaves out is listed
-# in the README), plus a rebuild when the sources changed; --quick takes about 10 minutes
-# and writes its report under the work folder instead, leaving Benchmarks/ as it is.
+# scaling, Table 4.1) under Xvfb, the tolerance sweep (Benchmarks/tolerance_sweep.py), the
+# regular-grid floor (Benchmarks/floor_benchmark.py, a few minutes), then regenerate
+# Benchmarks/README.md, its tables and charts (Benchmarks/report.py). The full run is
+# budgeted to about 70 minutes on the shared 2-core machine (run_benchmarks.py
+# --budget-minutes; what it leaves out is listed in the README), plus a rebuild when the
+# sources changed; --quick takes about 10 minutes and writes its report under the work
+# folder instead, leaving Benchmarks/ as it is.
 #
 #   scripts/run-benchmarks.sh [--quick] [more run_benchmarks.py options]
 #
@@ -54,4 +56,5 @@ if ! run "$@"; then
 fi
 PYTHONPATH="$build/python" "$python" tolerance_sweep.py --build "$build" \
   --work "$work/tolerance" --output "$output/tolerance_sweep.md"
+"$python" floor_benchmark.py --build "$build" --work "$work" --output "$output/floor.md"
 "$python" report.py "$output/results.json"
