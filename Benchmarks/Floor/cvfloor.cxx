@@ -130,7 +130,7 @@ public:
   RayMaker(vtkCamera* camera, const int size[2], const Volume& volume)
     : Width(size[0])
     , Height(size[1])
-    , Grid(volume)
+    , Lattice(volume)
   {
     camera->GetPosition(this->Eye);
     double focal[3], up[3];
@@ -173,8 +173,8 @@ public:
     Normalize(direction);
     for (int c = 0; c < 3; ++c)
     {
-      ray.Origin[c] = (origin[c] - this->Grid.Origin[c]) / this->Grid.Spacing[c];
-      ray.Direction[c] = direction[c] / this->Grid.Spacing[c];
+      ray.Origin[c] = (origin[c] - this->Lattice.Origin[c]) / this->Lattice.Spacing[c];
+      ray.Direction[c] = direction[c] / this->Lattice.Spacing[c];
     }
     this->Clip(ray);
   }
@@ -201,7 +201,7 @@ private:
     double enter = 0.0, leave = std::numeric_limits<double>::infinity();
     for (int c = 0; c < 3; ++c)
     {
-      const double high = this->Grid.Dims[c] - 1.0;
+      const double high = this->Lattice.Dims[c] - 1.0;
       if (ray.Direction[c] == 0.0)
       {
         if (ray.Origin[c] < 0.0 || ray.Origin[c] > high)
@@ -220,7 +220,7 @@ private:
   }
 
   int Width, Height;
-  const Volume& Grid;
+  const Volume& Lattice;
   double Eye[3], Forward[3], Up[3], Right[3];
   bool Parallel;
   double HalfHeight;
@@ -412,7 +412,7 @@ class Marcher
 public:
   Marcher(const Volume& volume, const std::vector<Ray>& rays, const Transfer& transfer,
     double termination, float* image)
-    : Grid(volume)
+    : Lattice(volume)
     , Rays(rays)
     , Shading(transfer)
     , Termination(static_cast<Real>(termination))
@@ -455,7 +455,7 @@ private:
     for (; k < ray.Samples && rgba[3] < this->Termination; ++k)
     {
       Real sample[4];
-      shade(Trilinear(this->Grid, p), sample);
+      shade(Trilinear(this->Lattice, p), sample);
       const Real light = Real(1) - rgba[3];
       for (int c = 0; c < 4; ++c)
       {
@@ -473,7 +473,7 @@ private:
     return k;
   }
 
-  const Volume& Grid;
+  const Volume& Lattice;
   const std::vector<Ray>& Rays;
   const Transfer& Shading;
   const Real Termination;
