@@ -516,16 +516,21 @@ void Frame(const RayMaker& maker, const Volume& volume, const Transfer& transfer
   timing.Samples = marcher.MarchedSamples();
 }
 
-/// Fraction of pixels with alpha above 1/255.
-double Coverage(vtkFloatArray* image)
+/// The image in two numbers: the fraction of pixels with alpha above 1/255, and the mean
+/// alpha (summed in pixel order, so that the same image gives the same bits).
+void Summarize(vtkFloatArray* image, double& coverage, double& meanAlpha)
 {
   const vtkIdType pixels = image->GetNumberOfTuples();
   vtkIdType covered = 0;
+  double sum = 0.0;
   for (vtkIdType p = 0; p < pixels; ++p)
   {
-    covered += image->GetValue(4 * p + 3) > 1.0f / 255.0f;
+    const float alpha = image->GetValue(4 * p + 3);
+    covered += alpha > 1.0f / 255.0f;
+    sum += alpha;
   }
-  return static_cast<double>(covered) / pixels;
+  coverage = static_cast<double>(covered) / pixels;
+  meanAlpha = sum / pixels;
 }
 
 double LargestDifference(vtkFloatArray* a, vtkFloatArray* b)
@@ -545,10 +550,13 @@ double NanosecondsPerSample(const Timing& timing, int threads)
 
 std::string VariantJson(const Timing& timing, int threads, vtkFloatArray* image)
 {
+  double coverage, meanAlpha;
+  Summarize(image, coverage, meanAlpha);
   std::ostringstream out;
+  out.precision(17);
   out << "{\"samples\": " << timing.Samples << ", \"frame_s\": " << timing.Best
       << ", \"ns_per_sample_thread\": " << NanosecondsPerSample(timing, threads)
-      << ", \"coverage\": " << Coverage(image) << "}";
+      << ", \"coverage\": " << coverage << ", \"mean_alpha\": " << meanAlpha << "}";
   return out.str();
 }
 

@@ -51,8 +51,9 @@ with tempfile.TemporaryDirectory() as folder:
     check(difference < 0.05, f"the variants' images differ by up to {difference}")
 
     single = floor(scene_path, samples, "--threads", "1")
-    check(single["double_exact"]["coverage"] == result["double_exact"]["coverage"],
-          "the image depends on the thread count")
+    for variant in ("double_exact", "float_table"):
+        check(single[variant]["mean_alpha"] == result[variant]["mean_alpha"],
+              f"{variant}: the image depends on the thread count")
     stopped = floor(scene_path, samples, "--early-termination", "0.3")
     check(stopped["double_exact"]["samples"] < samples, "early termination stopped no ray")
 
