@@ -88,6 +88,15 @@ public:
     return r;
   }
 
+  /**
+   * The parametric position at theta of the path through the piece's ends and middle, not
+   * corrected onto the ray: off it by the path's third-order deviation, which moves a
+   * gradient (linear in r for a trilinear field) by much less than the lighting's own
+   * variation over the piece. Where lighting is all a position is for, the chord
+   * iterations of At are not worth their cost (a tenth of a shaded frame).
+   */
+  Vec3 Near(double theta) const { return this->Path.At(theta); }
+
   /// The world gradient of scalar at r (zero where the Jacobian is singular): through the
   /// inverse Jacobian at r, which is the middle's where the cell is affine.
   Vec3 Gradient(const TrilinearScalar& scalar, const Vec3& r) const
@@ -448,11 +457,7 @@ private:
       return false;
     }
     auto gradientAt = [&](double theta)
-    {
-      bool found;
-      const Vec3 r = positionAt(theta, found);
-      return locate.Gradient(scalar, r);
-    };
+    { return locate.Gradient(scalar, locate.Near(theta0 + theta * (theta1 - theta0))); };
     const FramedRay& ray = *this->Ray;
     auto pointAt = [&](double theta) { return ray.Origin + (t0 + theta * length) * ray.Direction; };
     // The exit's integrals are the next piece's entry's: one table look-up per face.
