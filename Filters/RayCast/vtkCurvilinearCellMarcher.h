@@ -116,19 +116,43 @@ private:
       this->Geometry.Evaluate(r);
   }
 
+  /**
+   * Moves r, at theta of the path, onto the ray: chord iterations with the middle's inverse
+   * Jacobian, which converge where the Jacobian varies little over the piece; where it
+   * varies too much for them (a piece across a strongly distorted cell), Newton's method
+   * from the path's position, with the Jacobian where it is.
+   */
   bool OnRay(Vec3& r, double theta, Vec3 residual) const
   {
-    if (!this->HasInverse)
-    {
-      return false;
-    }
     Vec3 x = r;
-    for (int iteration = 0; iteration < 8 && MaxAbs(residual) > this->Tolerance; ++iteration)
+    if (this->HasInverse)
     {
-      x = x + this->Inverse * residual;
+      for (int iteration = 0; iteration < 8 && MaxAbs(residual) > this->Tolerance; ++iteration)
+      {
+        x = x + this->Inverse * residual;
+        residual = this->Residual(x, theta);
+      }
+      if (MaxAbs(residual) <= 1e4 * this->Tolerance)
+      {
+        r = x;
+        return true;
+      }
+    }
+    x = r;
+    residual = this->Residual(x, theta);
+    for (int iteration = 0; iteration < 16 && MaxAbs(residual) > this->Tolerance; ++iteration)
+    {
+      Mat3 inverse;
+      if (!Invert(this->Geometry.Jacobian(x), inverse))
+      {
+        return false;
+      }
+      x = x + inverse * residual;
       residual = this->Residual(x, theta);
     }
-    if (!(MaxAbs(residual) <= 1e4 * this->Tolerance))
+    // A position far outside the cell is a solution of the trilinear map's extension,
+    // not of the cell.
+    if (!(MaxAbs(residual) <= 1e4 * this->Tolerance) || MaxAbs(x - r) > 1.0)
     {
       return false;
     }

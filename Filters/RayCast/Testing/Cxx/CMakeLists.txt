@@ -10,6 +10,7 @@ vtk_add_test_cxx(vtkCurvilinearVolumeRayCastCxxTests tests
   TestCurvilinearConvergence.cxx
   TestCurvilinearErrors.cxx
   TestCurvilinearLinearField.cxx
+  TestCurvilinearPieceLocator.cxx
   TestCurvilinearProgress.cxx
   TestCurvilinearSlab.cxx
   TestCurvilinearTransferFunction.cxx)

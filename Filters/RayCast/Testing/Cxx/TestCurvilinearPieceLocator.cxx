@@ -1,0 +1,80 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Curvilinear Volume authors
+// SPDX-License-Identifier: BSD-3-Clause
+// Where a ray is inside one cell along the piece the walk cut (PieceLocator): every
+// position asked for is found on the ray. The cell is the combustor's cell (43, 31, 23)
+// (Data/Real/combustor), crossed from its i = 1 face to its k = 1 face: its Jacobian
+// varies so much along the piece that chord iterations with the middle's inverse diverge
+// near the ends. Where no position was found the scalar was taken linear between the
+// piece's ends and its error estimate saw nothing: that pixel of the combustor was 1/255
+// off its reference, with an estimate of 0.1/255.
+#include "CurvilinearTestUtilities.h"
+#include "vtkCurvilinearCellMarcher.h"
+
+#include <cmath>
+#include <iostream>
+#include <string>
+
+using namespace vtkCurvilinear;
+
+namespace
+{
+using curvilinear_test::Expect;
+
+/// What PieceLocator reads of a walk: the current cell's map and size.
+struct OneCell
+{
+  TrilinearGeometry Map;
+  double Size = 0.0;
+  const TrilinearGeometry& Geometry() const { return this->Map; }
+};
+
+bool TestDistortedCell()
+{
+  // Corners in binary order (i fastest), from combxyz.bin.
+  const Vec3 corners[8] = { Vec3(12.50247859954834, 5.169748306274414, 34.878082275390625),
+    Vec3(12.737119674682617, 5.199818134307861, 35.0082893371582),
+    Vec3(12.487190246582031, 5.511647701263428, 34.82080841064453),
+    Vec3(12.726261138916016, 5.543706893920898, 34.95214080810547),
+    Vec3(12.522198677062988, 5.199097156524658, 35.04948806762695),
+    Vec3(12.649198532104492, 5.228911876678467, 35.250492095947266),
+    Vec3(12.522198677062988, 5.542938232421875, 34.996761322021484),
+    Vec3(12.649198532104492, 5.5747246742248535, 35.19746017456055) };
+  OneCell cell;
+  cell.Map.SetCorners(corners);
+  cell.Size = cell.Map.Size();
+  // The piece: from a point of the i = 1 face to a point of the k = 1 face, straight.
+  PieceEnd entry, exit;
+  entry.R = Vec3(1.0, 0.04048105, 0.5709765);
+  entry.Face = 1;
+  exit.R = Vec3(0.01373622, 0.85850093, 1.0);
+  exit.Face = 5;
+  const Vec3 from = cell.Map.Evaluate(entry.R), to = cell.Map.Evaluate(exit.R);
+  FramedRay ray;
+  ray.Origin = from;
+  ray.Direction = Normalized(to - from);
+  entry.T = 0.0;
+  exit.T = Norm(to - from);
+  const PieceLocator locate(cell, ray, entry, exit, false);
+  bool ok = true;
+  for (int n = 1; n < 20; ++n)
+  {
+    const double theta = n / 20.0;
+    bool found = false;
+    const Vec3 r = locate.At(theta, found);
+    const Vec3 onRay = ray.Origin + (theta * exit.T) * ray.Direction;
+    const double miss = MaxAbs(cell.Map.Evaluate(r) - onRay) / cell.Size;
+    // PieceLocator takes a position within 1e-6 of the cell's size of the ray.
+    ok &= Expect(found && miss <= 1.01e-6 && MaxAbs(r - Vec3(0.5, 0.5, 0.5)) <= 0.5 + 1e-9,
+      "theta " + std::to_string(theta) + ": found " + std::to_string(found) + ", off the ray by " +
+        std::to_string(miss) + " of the cell");
+  }
+  return ok;
+}
+} // namespace
+
+int TestCurvilinearPieceLocator(int, char*[])
+{
+  const bool ok = TestDistortedCell();
+  std::cout << (ok ? "piece locator: every position found" : "piece locator: FAILED") << "\n";
+  return ok ? 0 : 1;
+}
