@@ -27,6 +27,7 @@ set(private_headers
   vtkCurvilinearRayCamera.h
   vtkCurvilinearRayMarcher.h
   vtkCurvilinearShading.h
+  vtkCurvilinearStepIntegrator.h
   vtkCurvilinearTileBins.h
   vtkCurvilinearTransferFunction.h
   vtkCurvilinearTrilinearCell.h)

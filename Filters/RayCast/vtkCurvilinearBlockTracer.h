@@ -26,6 +26,7 @@
 #include "vtkCurvilinearBricks.h"
 #include "vtkCurvilinearCellMarcher.h"
 #include "vtkCurvilinearRayMarcher.h"
+#include "vtkCurvilinearStepIntegrator.h"
 #include "vtkCurvilinearTileBins.h"
 
 #include "vtkSMPTools.h"
@@ -198,10 +199,12 @@ private:
 
   /**
    * The cell walk (vtkCurvilinearCellMarcher.h). Rays that cross the box of the grid's
-   * inverted cells are sampled at fixed steps as the report does, each sample located
-   * among the cells: where cells fold over one another no walk from face to face follows
-   * the ray, and the boundary faces may not bound the grid (the stretches that no boundary
-   * face bounds, where folded cells reach out of it, are sampled too).
+   * inverted cells are cut into fixed steps as the report does, the scalar located among
+   * the cells point by point, and each step integrated to the tolerance
+   * (vtkCurvilinearStepIntegrator.h; cell data and maximum or minimum intensity are
+   * sampled at the steps' middles): where cells fold over one another no walk from face
+   * to face follows the ray, and the boundary faces may not bound the grid (the stretches
+   * that no boundary face bounds, where folded cells reach out of it, are stepped too).
    */
   class WalkMarcher : public BlockMarcher
   {
@@ -211,7 +214,10 @@ private:
       : Walk(frameGrid, grid, *frame.BrickSet, frame.VisibleBrickBits, frame.Integration,
           frame.Settings, counters)
       , Samples(grid, *frame.BrickSet, transfer, frame.Settings, frame.Strategy, counters)
+      , Steps(grid, *frame.BrickSet, frame.Integration, frame.Settings, counters)
       , Stages(counters.Stages)
+      , Stepped(grid.ScalarAssociation == Association::Points &&
+          frame.Settings.Blend == vtkCurvilinearRayCaster::COMPOSITE_BLEND)
     {
     }
     bool March(const BlockRay& ray, const RayInterval& interval, Accumulator& result) override
@@ -219,8 +225,9 @@ private:
       if (interval.Uncovered || ray.NearFolds)
       {
         this->Stages.Switch(Stage::FixedSteps);
-        return this->Samples.March(
-          ray.Ray.GridOrigin, ray.Ray.GridDirection, interval, ray.Spans, result);
+        return this->Stepped ? this->Steps.March(ray.Ray, interval, ray.Spans, result)
+                             : this->Samples.March(ray.Ray.GridOrigin, ray.Ray.GridDirection,
+                                 interval, ray.Spans, result);
       }
       return this->Walk.March(ray.Ray, interval, ray.Spans, result);
     }
@@ -228,7 +235,9 @@ private:
   private:
     CellMarcher<GridT> Walk;
     RayMarcher<GridT> Samples;
+    StepIntegrator<GridT> Steps; // point data, composited: integrated to the tolerance
     StageClock& Stages;
+    bool Stepped;
   };
 
   void BinBricks()

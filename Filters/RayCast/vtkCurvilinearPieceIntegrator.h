@@ -144,9 +144,10 @@ public:
     {
       if (shaded)
       {
+        const Stage stage = this->Stages.Now();
         this->Stages.Switch(Stage::Shading);
         this->Light(gradient(theta), point(theta), out);
-        this->Stages.Switch(Stage::Colour);
+        this->Stages.Switch(stage);
       }
     };
     Part* stack = this->Stack;
