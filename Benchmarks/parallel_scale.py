@@ -123,6 +123,7 @@ class Split:
         if path is None:
             raise SystemExit("parallel_scale: the %d x %d x %d grid: %s" % (*self.dimensions, why))
         scene = scenes.terrain_scene(build, args.work, self.dimensions)
+        self.build, self.grid_path, self.scene = build, path, scene
         self.scene_file = scenes.write_scene(scene, SIZE, False, folder)
         self.points = scene.points
         plugin = os.path.join(build, "lib", "paraview-5.11", "plugins",
@@ -179,6 +180,83 @@ class Split:
         for repeat in range(self.args.repeats):
             rows.append([self.run_one(repeat, *c) for c in CONFIGURATIONS])
         return rows
+
+    def halves(self, rows):
+        """Where a 2-rank frame's time goes: cvrender on 1 thread on the whole grid and on
+        each rank's extent alone (written as grids of their own), alternating, twice. The
+        slower half bounds what splitting the domain can give before any compositing."""
+        extents = [r.get("rank0_extent") for row in rows for r in row
+                   if r["status"] == "ok" and r["ranks"] == 2]
+        if not extents:
+            return None
+        first = extents[0]
+        whole = [0, self.dimensions[0] - 1, 0, self.dimensions[1] - 1, 0, self.dimensions[2] - 1]
+        axis = next((a for a in range(3) if first[2 * a:2 * a + 2] != whole[2 * a:2 * a + 2]),
+                    None)
+        if axis is None:
+            return None
+        second = list(whole)
+        second[2 * axis] = first[2 * axis + 1]  # the pieces share the plane between them
+        code = "\n".join([
+            "import sys",
+            "from vtkmodules.vtkFiltersExtraction import vtkExtractGrid",
+            "from vtkmodules.vtkIOLegacy import vtkStructuredGridReader, vtkStructuredGridWriter",
+            "reader = vtkStructuredGridReader()",
+            "reader.SetFileName(sys.argv[1])",
+            "for voi, path in ((%r, sys.argv[2]), (%r, sys.argv[3])):" % (first, second),
+            "    extract = vtkExtractGrid()",
+            "    extract.SetInputConnection(reader.GetOutputPort())",
+            "    extract.SetVOI(*voi)",
+            "    writer = vtkStructuredGridWriter()",
+            "    writer.SetInputConnection(extract.GetOutputPort())",
+            "    writer.SetFileTypeToBinary()",
+            "    writer.SetFileName(path)",
+            "    writer.Write()"])
+        stem = os.path.join(self.folder, "half")
+        paths = [stem + "0.vtk", stem + "1.vtk"]
+        outcome = supervise([sys.executable, "-c", code, self.grid_path, *paths],
+                            stem + "s.log", self.args.time_limit, self.memory_limit, self.env)
+        if outcome.status != "ok":
+            return {"error": "writing the halves: " + outcome.status}
+        scene_files = [self.scene_file]
+        for index, path in enumerate(paths):
+            with open(self.scene_file) as f:
+                content = json.load(f)
+            content["data"]["file"] = path
+            scene_files.append(stem + "%d.json" % index)
+            with open(scene_files[-1], "w") as f:
+                json.dump(content, f, indent=1)
+        times = [[], [], []]
+        for _ in range(2):
+            for index, scene_file in enumerate(scene_files):
+                stats = stem + "_stats.json"
+                done = subprocess.run([os.path.join(self.build, "bin", "cvrender"), scene_file,
+                                       "--threads", "1", "--stats", stats],
+                                      capture_output=True, text=True, env=self.env)
+                if done.returncode != 0:
+                    return {"error": "cvrender: " + done.stderr[-500:]}
+                with open(stats) as f:
+                    times[index].append(json.load(f)["time_s"]["render"])
+        for path in paths:
+            os.remove(path)
+        return {"extents": [whole, first, second], "seconds": [min(t) for t in times],
+                "axis": "ijk"[axis]}
+
+    def halves_lines(self, halves):
+        if not halves:
+            return []
+        if "error" in halves:
+            return ["Halves alone: not measured (%s)." % halves["error"], ""]
+        whole, lower, upper = halves["seconds"]
+        return [
+            "Where the 2-rank frame's time goes: ParaView split the grid along %s into the "
+            "extents %s (rank 0) and %s (rank 1). cvrender on 1 thread, the faster of 2 "
+            "alternating runs, renders the whole grid in %.2f s, rank 0's extent alone in "
+            "%.2f s and rank 1's in %.2f s (sum %.2f s): the slower half bounds the 2-rank "
+            "frame from below, so splitting alone could give at most %.2f times the 1-rank "
+            "frame rate on an idle machine, before gathering and compositing the fragments "
+            "on rank 0." % (halves["axis"], halves["extents"][1], halves["extents"][2], whole,
+                            lower, upper, lower + upper, whole / max(lower, upper)), ""]
 
     def lines(self, rows):
         labels = [c[0] for c in CONFIGURATIONS]
@@ -251,6 +329,7 @@ class Split:
                 "largest over the processes of a run (pvbatch, or mpiexec and its ranks). "
                 "The mapper's time is rank 0's (on 2 ranks: its own rays, then gathering "
                 "and compositing both ranks' fragments).", ""]
+        out += self.halves_lines(self.halves(rows))
         out += self.image_lines(rows)
         return out
 
