@@ -3,11 +3,14 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The benchmark in one command: set up what is missing, build, run every measurement
 # (Benchmarks/run_benchmarks.py: our ray caster beside ParaView's built-in volume mappers,
-# scaling, Table 4.1) under Xvfb, the tolerance sweep (Benchmarks/tolerance_sweep.py), then
-# regenerate Benchmarks/README.md, its tables and charts (Benchmarks/report.py). The full run is budgeted to about 70 minutes on the
-# shared 2-core machine (run_benchmarks.py --budget-minutes; what it leaves out is listed
-# in the README), plus a rebuild when the sources changed; --quick takes about 10 minutes
-# and writes its report under the work folder instead, leaving Benchmarks/ as it is.
+# scaling, Table 4.1) under Xvfb, the tolerance sweep (Benchmarks/tolerance_sweep.py), the
+# domain split against ray split and the ocean-model-sized grid (Benchmarks/parallel_scale.py),
+# then regenerate Benchmarks/README.md, its tables and charts (Benchmarks/report.py). The full
+# run is budgeted to about 70 minutes on the shared 2-core machine (run_benchmarks.py
+# --budget-minutes; what it leaves out is listed in the README), plus about 25 minutes for
+# parallel_scale.py and a rebuild when the sources changed; --quick takes about 10 minutes,
+# leaves out parallel_scale.py and writes its report under the work folder instead, leaving
+# Benchmarks/ as it is.
 #
 #   scripts/run-benchmarks.sh [--quick] [more run_benchmarks.py options]
 #
@@ -54,4 +57,9 @@ if ! run "$@"; then
 fi
 PYTHONPATH="$build/python" "$python" tolerance_sweep.py --build "$build" \
   --work "$work/tolerance" --output "$output/tolerance_sweep.md"
+if [ "$output" = "$top/Benchmarks/results" ]; then
+  xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" env PYTHONPATH="$build/python" \
+    "$python" parallel_scale.py --build "$build" --work "$work/parallel_scale" \
+    --output "$output/parallel_scale.md"
+fi
 "$python" report.py "$output/results.json"
