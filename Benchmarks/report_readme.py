@@ -48,7 +48,10 @@ def readme(results, charts, tables_name):
         "[%s](%s). Raw numbers: [results/results.json](results/results.json). The "
         "tolerance sweep per scene (time against true error and the renderer's own "
         "estimate, `Benchmarks/tolerance_sweep.py`): "
-        "[results/tolerance_sweep.md](results/tolerance_sweep.md)." % (
+        "[results/tolerance_sweep.md](results/tolerance_sweep.md). Domain split against "
+        "ray split on 2 cores, and a grid of an ocean model's size "
+        "(`Benchmarks/parallel_scale.py`): "
+        "[results/parallel_scale.md](results/parallel_scale.md)." % (
             tables_name, tables_name),
         "",
         "## Machine",
