@@ -50,7 +50,10 @@ def readme(results, charts, tables_name):
         "estimate, `Benchmarks/tolerance_sweep.py`): "
         "[results/tolerance_sweep.md](results/tolerance_sweep.md). Our time per sample "
         "beside a plain regular-grid march of as many samples (the floor of issue 12, "
-        "`Benchmarks/floor_benchmark.py`): [results/floor.md](results/floor.md)." % (
+        "`Benchmarks/floor_benchmark.py`): [results/floor.md](results/floor.md). Domain "
+        "split against ray split on 2 cores, and a grid of an ocean model's size "
+        "(`Benchmarks/parallel_scale.py`): "
+        "[results/parallel_scale.md](results/parallel_scale.md)." % (
             tables_name, tables_name),
         "",
         "## Machine",
