@@ -43,6 +43,9 @@ import scenes
 from supervise import supervise
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "Testing", "ParaView"))
+import cvparaview  # noqa: E402  (its PNG reader, as the ParaView tests read their images)
+
 SPLIT_DIMENSIONS = (256, 256, 256)
 SCALE_DIMENSIONS = (1442, 1021, 50)
 SIZE = 512
@@ -69,19 +72,6 @@ def commit():
     done = subprocess.run(["git", "-C", HERE, "rev-parse", "--short", "HEAD"],
                           capture_output=True, text=True)
     return done.stdout.strip() or "unknown"
-
-
-def read_png(path):
-    """RGB in [0, 1], row 0 at the top."""
-    from vtkmodules.vtkIOImage import vtkPNGReader
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    width, height, _ = image.GetDimensions()
-    values = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(height, width, -1)
-    return values[::-1, :, :3].astype(numpy.float64) / 255.0
 
 
 def difference(a, b):
@@ -339,12 +329,12 @@ class Split:
         reference = rows[0][0]
         if reference["status"] != "ok":
             return ["Images not compared: the 1-rank, 1-thread run did not finish.", ""]
-        base = read_png(reference["png"])
+        base = cvparaview.read_png(reference["png"])
         checks = []
         for repeat, row in enumerate(rows):
             for result in row[1:]:
                 if result["status"] == "ok":
-                    largest, rmse = difference(read_png(result["png"]), base)
+                    largest, rmse = difference(cvparaview.read_png(result["png"]), base)
                     checks.append("%s (repeat %d): max %.0f/255, RMSE %.3f/255" % (
                         result["label"], repeat + 1, largest, rmse))
         covered = int((numpy.abs(base - numpy.asarray(scenes.BACKGROUND)).max(axis=2)

@@ -101,12 +101,11 @@ public:
   /// inverse Jacobian at r, which is the middle's where the cell is affine.
   Vec3 Gradient(const TrilinearScalar& scalar, const Vec3& r) const
   {
-    Mat3 inverse;
-    const bool regular =
-      this->Affine ? this->HasInverse : Invert(this->Geometry.Jacobian(r), inverse);
-    return regular
-      ? (this->Affine ? this->Inverse : inverse).TransposeTimes(scalar.ParametricGradient(r))
-      : Vec3();
+    if (!this->Affine)
+    {
+      return WorldGradient(this->Geometry, scalar, r);
+    }
+    return this->HasInverse ? this->Inverse.TransposeTimes(scalar.ParametricGradient(r)) : Vec3();
   }
 
 private:

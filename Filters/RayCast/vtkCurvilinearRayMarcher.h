@@ -288,12 +288,7 @@ private:
     {
       return Vec3();
     }
-    Mat3 inverse;
-    if (!Invert(this->Locator.Geometry.Jacobian(this->Locator.R), inverse))
-    {
-      return Vec3();
-    }
-    return inverse.TransposeTimes(this->Scalar.ParametricGradient(this->Locator.R));
+    return vtkCurvilinear::WorldGradient(this->Locator.Geometry, this->Scalar, this->Locator.R);
   }
 
   const GridT& Grid;

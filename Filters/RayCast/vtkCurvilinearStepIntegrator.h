@@ -155,12 +155,8 @@ private:
   /// The world gradient at depth t (zero where there is none).
   Vec3 GradientAt(double t)
   {
-    Mat3 inverse;
-    if (!this->Locate(t) || !Invert(this->Locator.Geometry.Jacobian(this->Locator.R), inverse))
-    {
-      return Vec3();
-    }
-    return inverse.TransposeTimes(this->Scalar.ParametricGradient(this->Locator.R));
+    return this->Locate(t) ? WorldGradient(this->Locator.Geometry, this->Scalar, this->Locator.R)
+                           : Vec3();
   }
 
   const GridT& Grid;

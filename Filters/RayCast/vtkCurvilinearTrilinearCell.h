@@ -186,6 +186,17 @@ struct TrilinearGeometry
   double Size() const { return MaxAbs(C[1]) + MaxAbs(C[2]) + MaxAbs(C[3]); }
 };
 
+/// The world gradient of a cell's scalar at parametric r: the parametric gradient through
+/// the inverse Jacobian there (zero where the Jacobian is singular).
+inline Vec3 WorldGradient(
+  const TrilinearGeometry& geometry, const TrilinearScalar& scalar, const Vec3& r)
+{
+  Mat3 inverse;
+  return Invert(geometry.Jacobian(r), inverse)
+    ? inverse.TransposeTimes(scalar.ParametricGradient(r))
+    : Vec3();
+}
+
 /**
  * Parametric tolerance for "inside the cell": points on a shared face belong to both, and
  * a point this close outside a cell takes the value of the trilinear extension, a
