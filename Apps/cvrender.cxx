@@ -273,7 +273,8 @@ int main(int argc, char* argv[])
         << ", \"boundary_tests\": " << stats.BoundaryTests << ", \"jumps\": " << stats.Jumps
         << ", \"face_tests\": " << stats.FaceTests << ", \"all_face_tests\": " << stats.AllFaceTests
         << ", \"sub_pieces\": " << stats.SubPieces << ", \"evaluations\": " << stats.Evaluations
-        << ", \"shaded_samples\": " << stats.ShadedSamples << "},\n"
+        << ", \"shaded_samples\": " << stats.ShadedSamples
+        << ", \"unlocated_positions\": " << stats.UnlocatedPositions << "},\n"
         << "  \"stage_thread_s\": {";
     for (int k = 0; k < vtkCurvilinearRayCaster::Statistics::NumberOfStages; ++k)
     {

@@ -452,7 +452,12 @@ private:
     {
       bool found;
       const Vec3 r = positionAt(theta, found);
-      return found ? scalar.Evaluate(r) : s0 + theta * (s1 - s0);
+      if (!found)
+      {
+        ++this->Counters.Integration.Unlocated;
+        return s0 + theta * (s1 - s0);
+      }
+      return scalar.Evaluate(r);
     };
     if (theta0 > 0.0)
     {

@@ -149,6 +149,7 @@ struct IntegrationCounters
   long long SubPieces = 0;   // linear sub-pieces composited
   long long Evaluations = 0; // scalar evaluations inside pieces
   long long Shaded = 0;      // shading evaluations
+  long long Unlocated = 0;   // positions inside pieces not found (the scalar taken linear)
 
   void Add(const IntegrationCounters& other)
   {
@@ -156,6 +157,7 @@ struct IntegrationCounters
     this->SubPieces += other.SubPieces;
     this->Evaluations += other.Evaluations;
     this->Shaded += other.Shaded;
+    this->Unlocated += other.Unlocated;
   }
 };
 

@@ -186,6 +186,7 @@ void CountInto(
   stats.SubPieces = counters.March.Integration.SubPieces;
   stats.Evaluations = counters.March.Integration.Evaluations;
   stats.ShadedSamples = counters.March.Integration.Shaded;
+  stats.UnlocatedPositions = counters.March.Integration.Unlocated;
   const StageClock& stages = counters.March.Stages;
   static_assert(
     StageCount == vtkCurvilinearRayCaster::Statistics::NumberOfStages, "one time per stage");

@@ -331,7 +331,10 @@ public:
     long long SubPieces = 0;     // linear sub-pieces composited
     long long Evaluations = 0;   // scalar evaluations inside cells
     long long ShadedSamples = 0; // shading evaluations
-    double EstimatedRMSE = 0.0;  // the error estimate over the image, in 1/255
+    /// Positions inside pieces the walk could not place on the ray (cells too distorted),
+    /// where the scalar was taken linear between the piece's ends, outside the estimate.
+    long long UnlocatedPositions = 0;
+    double EstimatedRMSE = 0.0; // the error estimate over the image, in 1/255
     double EstimatedMaximum = 0.0;
     double TableError = 0.0; // relative error of the pre-integration tables
     /// Thread seconds spent in each stage of the rays (GetStageName), measured on every

@@ -242,6 +242,10 @@ class Checker:
             stats = json.load(f)
         threads = stats["threads"]
         self.expect(threads == 2, f"the 2-thread render ran on {threads} thread(s)")
+        # Every position inside a piece must be found on the ray: where one is not, the
+        # scalar is taken linear there, an error the estimate does not see.
+        unlocated = stats["counts"]["unlocated_positions"]
+        self.expect(unlocated == 0, f"{unlocated} positions inside pieces not found on the ray")
         alpha = two[..., 3]
         print(f"  cvrender {t1:.2f} s (1 thread), {t2:.2f} s (2 threads), step "
               f"{view.sample_distance:g}, coverage {(alpha > THRESHOLD).mean():.1%}, "
