@@ -69,7 +69,9 @@ public:
       this->HasInverse = Invert(this->Geometry.Jacobian(straight), this->Inverse);
     }
     Vec3 middle = straight;
-    if (!this->Affine && this->OnRay(middle, 0.5, residual) && MaxAbs(middle - straight) < 0.5)
+    this->MiddleFound =
+      this->Affine || (this->OnRay(middle, 0.5, residual) && MaxAbs(middle - straight) < 0.5);
+    if (!this->Affine && this->MiddleFound)
     {
       this->Path.Bend = middle - straight;
     }
@@ -79,8 +81,8 @@ public:
   Vec3 At(double theta, bool& found) const
   {
     Vec3 r = this->Path.At(theta);
-    found = theta == 0.5 || theta == 0.0 || theta == 1.0 || this->Affine;
-    if (!found)
+    found = theta == 0.0 || theta == 1.0 || this->Affine || (theta == 0.5 && this->MiddleFound);
+    if (!found && theta != 0.5)
     {
       Vec3 residual = this->Residual(r, theta);
       found = this->OnRay(r, theta, residual);
@@ -164,6 +166,7 @@ private:
   double T0, Length, Tolerance;
   PiecePath Path;
   bool Affine = true;
+  bool MiddleFound = true; // the piece's middle is on the ray (the path passes through it)
   Mat3 Inverse;
   bool HasInverse = false;
 };
