@@ -37,4 +37,13 @@ views = []
 for name, camera in cameras.items():
     scene = harness.scene(grid_file, "s", camera, (97, 97), harness.transfer_for(name, 4.0))
     views.append(harness.exact_view(name, scene, points, field, sample_distance=0.05))
+# At the defaults the rays that pass the fold's box are stepped and each step integrated to
+# the tolerance, with its error estimate: the image must meet the tolerance's targets
+# (RMSE 0.5/255, no value more than 1/255 off) and the estimate must bound its error.
+scene = harness.scene(grid_file, "s", oblique, (97, 97), harness.transfer_for("field", 4.0))
+views.append(harness.exact_view(
+    "oblique_field_defaults", scene, points, field, sample_distance=0.05, pieces=True,
+    defaults=True,
+    exact_bounds=harness.Bounds(coverage_pixels=0, rmse=0.5 / 255, max_error=1.0 / 255,
+                                tie_band=0.1 * harness.THRESHOLD)))
 harness.run_case(case, folder, views, reference_views=("oblique_field",))
