@@ -61,6 +61,17 @@ struct MarchSettings
 /// How many samples a stretch takes between two reads of the abort flag.
 constexpr long long AbortPollSamples = 256;
 
+/**
+ * The number of equal steps of at most `step` that cut a stretch of `length`: at least 1;
+ * 0 (the stretch is not sampled) where that would be more than 1e9 or is not a number, as
+ * where a grid's coordinates are so large that lengths overflow to infinity.
+ */
+inline long long StepCount(double length, double step)
+{
+  const double steps = std::ceil(length / step - 1e-9);
+  return steps <= 1e9 ? std::max(1LL, static_cast<long long>(steps)) : 0;
+}
+
 /// Per-thread work counters of the marcher.
 struct MarchCounters
 {
@@ -192,8 +203,11 @@ public:
     const std::vector<Span>& spans, Accumulator& result)
   {
     const double length = interval.T1 - interval.T0;
-    const long long n =
-      std::max(1LL, static_cast<long long>(std::ceil(length / this->Settings.Step - 1e-9)));
+    const long long n = StepCount(length, this->Settings.Step);
+    if (n == 0)
+    {
+      return false;
+    }
     const double h = length / n;
     this->Exponent = h / this->Settings.UnitDistance;
     this->Locator.Restart(interval.EntryCell);

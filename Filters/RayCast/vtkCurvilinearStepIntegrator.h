@@ -60,14 +60,16 @@ public:
   {
     this->Ray = &ray;
     const double length = interval.T1 - interval.T0;
-    const long long n =
-      std::max(1LL, static_cast<long long>(std::ceil(length / this->Settings.Step - 1e-9)));
+    const long long n = StepCount(length, this->Settings.Step);
+    if (n == 0)
+    {
+      return false;
+    }
     const double h = length / n;
     this->Locator.Restart(interval.EntryCell);
     long long next = -1; // the step whose start's scalar is known (the last one's end)
     double sNext = 0.0;
     Preintegration::Integrals iNext;
-    long long steps = 0;
     auto span = std::lower_bound(
       spans.begin(), spans.end(), interval.T0, [](const Span& s, double t) { return s.T1 < t; });
     for (; span != spans.end() && span->T0 <= interval.T1; ++span)
@@ -78,7 +80,8 @@ public:
       const long long m1 = std::min(n - 1, static_cast<long long>(std::ceil(s1 / h)) - 1);
       for (long long m = std::max(0LL, m0); m <= m1; ++m)
       {
-        if (++steps % AbortPollSamples == 0 && this->AbortRequested())
+        // Every step: one may take hundreds of point locations (halvings, breaks).
+        if (this->AbortRequested())
         {
           result.Aborted = true;
           return true;
