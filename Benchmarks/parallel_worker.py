@@ -28,16 +28,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "Testing", "ParaView"))
 import cvparaview as cv  # noqa: E402  (the plugin, view and volume as the tests set them up)
 
-# Run by the programmable source on every rank: the whole grid read from the file, the
-# rank's extent kept (as cvparaview's extent source does with the generated grid).
-_INFORMATION = r"""
-from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
-from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as sddp
-info = self.GetOutputInformation(0)
-dims = {dims}
-info.Set(sddp.WHOLE_EXTENT(), 0, dims[0] - 1, 0, dims[1] - 1, 0, dims[2] - 1)
-info.Set(vtkAlgorithm.CAN_PRODUCE_SUB_EXTENT(), 1)
-"""
+# Run by the programmable source on every rank: the whole extent as cvparaview's extent
+# source declares it, then the whole grid read from the file and the rank's extent kept.
 _SCRIPT = r"""
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as sddp
 from vtkmodules.vtkFiltersExtraction import vtkExtractGrid
@@ -92,7 +84,7 @@ def main():
     path = scene["data"]["file"]
     source = simple.ProgrammableSource(registrationName="grid-extents")
     source.OutputDataSetType = "vtkStructuredGrid"
-    source.ScriptRequestInformation = _INFORMATION.format(dims=grid_dimensions(path))
+    source.ScriptRequestInformation = cv._EXTENT_INFORMATION.format(dims=grid_dimensions(path))
     source.Script = _SCRIPT.format(path=path)
     view = cv.make_view(scene)
     view.UseFXAA = 0  # as in the tests: ParaView applies it in parallel runs only

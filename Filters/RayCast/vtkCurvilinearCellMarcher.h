@@ -123,9 +123,9 @@ private:
    * varies too much for them (a piece across a strongly distorted cell), Newton's method
    * from the path's position, with the Jacobian where it is.
    */
-  bool OnRay(Vec3& r, double theta, Vec3 residual) const
+  bool OnRay(Vec3& r, double theta, const Vec3& start) const
   {
-    Vec3 x = r;
+    Vec3 x = r, residual = start;
     if (this->HasInverse)
     {
       for (int iteration = 0; iteration < 8 && MaxAbs(residual) > this->Tolerance; ++iteration)
@@ -140,7 +140,7 @@ private:
       }
     }
     x = r;
-    residual = this->Residual(x, theta);
+    residual = start;
     for (int iteration = 0; iteration < 16 && MaxAbs(residual) > this->Tolerance; ++iteration)
     {
       Mat3 inverse;

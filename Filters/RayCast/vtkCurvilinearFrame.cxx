@@ -189,17 +189,15 @@ private:
     ++scratch.Counters.Rays;
     StageClock& stages = scratch.Counters.March.Stages;
     stages.StartRay(StageClock::Sampled(i, j));
-    this->RenderRay(tile, i, j, scratch);
+    this->RenderRay(tile, i, j, pixel, rgba, error, scratch);
     stages.EndRay();
   }
 
-  /// RenderPixel's work on the pixel's ray, once its image values are cleared.
-  void RenderRay(int tile, int i, int j, Scratch& scratch)
+  /// RenderPixel's work on the pixel's ray, once its image values (rgba, error) are cleared.
+  void RenderRay(
+    int tile, int i, int j, std::size_t pixel, float* rgba, float* error, Scratch& scratch)
   {
     const RayCamera& camera = this->Settings.Camera;
-    const std::size_t pixel = static_cast<std::size_t>(j) * camera.Width + i;
-    float* rgba = this->Image + 4 * pixel;
-    float* error = this->Settings.ErrorImage ? this->Settings.ErrorImage + 4 * pixel : nullptr;
     Vec3 origin, direction;
     camera.Ray(i, j, origin, direction);
     const double tNear = camera.Parallel
