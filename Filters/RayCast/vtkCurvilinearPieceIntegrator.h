@@ -159,13 +159,16 @@ public:
     }
     while (top > 0)
     {
-      const Part part = stack[--top];
+      // Read in place: most parts are never cut, and a copy of one cost 4% of a frame.
+      // Cutting one writes its halves over its slot, so it is copied first.
+      const Part& part = stack[--top];
       if (part.I0.Segment != part.I1.Segment && part.BreakCuts < MaximumBreakCuts &&
         this->Contributes(part, length, result))
       {
+        const Part whole = part;
         Part& back = stack[top++];
         Part& front = stack[top++];
-        this->SplitAtBreak(part, length, scalar, front, back);
+        this->SplitAtBreak(whole, length, scalar, front, back);
         light(0.5 * (front.Theta0 + front.Theta1), front.Light);
         light(0.5 * (back.Theta0 + back.Theta1), back.Light);
         continue;
@@ -191,16 +194,15 @@ public:
       const double alpha = 1.0 - (1.0 - alphaFront) * (1.0 - alphaBack);
       const double depthDifference = front.Tau + back.Tau - part.Whole.Tau;
       const double alphaWhole = alpha - (1.0 - alpha) * depthDifference;
-      double frontColor[3], backColor[3], wholeColor[3];
-      this->Lit(front, alphaFront, frontLight, shaded, frontColor);
-      this->Lit(back, alphaBack, backLight, shaded, backColor);
-      this->Lit(part.Whole, alphaWhole, part.Light, shaded, wholeColor);
+      double frontEmission[3], backEmission[3], wholeEmission[3];
+      this->Emission(front, alphaFront, frontLight, shaded, frontEmission);
+      this->Emission(back, alphaBack, backLight, shaded, backEmission);
+      this->Emission(part.Whole, alphaWhole, part.Light, shaded, wholeEmission);
       double emissionDifference[3], largest = std::fabs(alpha - alphaWhole);
       for (int k = 0; k < 3; ++k)
       {
-        const double fine =
-          alphaFront * frontColor[k] + (1.0 - alphaFront) * alphaBack * backColor[k];
-        emissionDifference[k] = fine - alphaWhole * wholeColor[k];
+        const double fine = frontEmission[k] + (1.0 - alphaFront) * backEmission[k];
+        emissionDifference[k] = fine - wholeEmission[k];
         largest = std::max(largest, std::fabs(emissionDifference[k]));
       }
       const double transmittance = 1.0 - result.Alpha;
@@ -216,15 +218,17 @@ public:
       if (part.Depth < MaximumDepth &&
         (error > budget || turns || 2.0 * half > this->Settings.MaximumStep))
       {
-        stack[top++] = { thetaM, part.Theta1, sM, part.S1, iM, part.I1, back, backLight,
+        // The front half first, into the slot above: the back one then replaces the part.
+        stack[top + 1] = { part.Theta0, thetaM, part.S0, sM, part.I0, iM, front, frontLight,
           part.Depth + 1, part.BreakCuts };
-        stack[top++] = { part.Theta0, thetaM, part.S0, sM, part.I0, iM, front, frontLight,
+        stack[top] = { thetaM, part.Theta1, sM, part.S1, iM, part.I1, back, backLight,
           part.Depth + 1, part.BreakCuts };
+        top += 2;
         continue;
       }
       this->Counters.SubPieces += 2;
-      const bool stops = this->Composite(alphaFront, frontColor, result) ||
-        this->Composite(alphaBack, backColor, result);
+      const bool stops = this->CompositeEmission(alphaFront, frontEmission, result) ||
+        this->CompositeEmission(alphaBack, backEmission, result);
       RecordError(transmittance, depthDifference, emissionDifference, share, result);
       if (stops)
       {
@@ -343,20 +347,33 @@ private:
       g, p, this->Settings.GradientScale, out.Factors, out.Factors + 3);
   }
 
-  /// The colour a piece of opacity alpha emits (Preintegration::Emitted), lit.
-  static void Lit(const Preintegration::Piece& piece, double alpha, const Lighting& light,
+  /**
+   * What a piece of opacity alpha emits, premultiplied by alpha (Preintegration::Emitted),
+   * lit. Unshaded it stays premultiplied: the division by alpha and the product with it
+   * again cost 4% of a frame.
+   */
+  static void Emission(const Preintegration::Piece& piece, double alpha, const Lighting& light,
     bool shaded, double out[3])
   {
     double color[3] = { piece.Color[0], piece.Color[1], piece.Color[2] };
     if (alpha > 0.0)
     {
-      Preintegration::Emitted(piece, alpha, color);
+      Preintegration::Emitted(piece, alpha, shaded ? color : out);
+      if (!shaded)
+      {
+        return;
+      }
       for (double& c : color)
       {
         c /= alpha;
       }
     }
-    Lit(color, light, shaded, out);
+    double lit[3];
+    Lit(color, light, shaded, lit);
+    for (int k = 0; k < 3; ++k)
+    {
+      out[k] = alpha * lit[k];
+    }
   }
 
   /// Colour c through the Phong factors, clamped to [0, 1] per channel as per sample.
@@ -369,15 +386,22 @@ private:
     }
   }
 
-  bool Composite(double alpha, const double color[3], Accumulator& result) const
+  /// Composites a piece of opacity alpha and premultiplied colour `emission`.
+  bool CompositeEmission(double alpha, const double emission[3], Accumulator& result) const
   {
-    const double weight = (1.0 - result.Alpha) * alpha;
+    const double transmittance = 1.0 - result.Alpha;
     for (int k = 0; k < 3; ++k)
     {
-      result.Color[k] += weight * color[k];
+      result.Color[k] += transmittance * emission[k];
     }
-    result.Alpha += weight;
+    result.Alpha += transmittance * alpha;
     return this->Stops(result);
+  }
+
+  bool Composite(double alpha, const double color[3], Accumulator& result) const
+  {
+    const double emission[3] = { alpha * color[0], alpha * color[1], alpha * color[2] };
+    return this->CompositeEmission(alpha, emission, result);
   }
 
   /**
@@ -390,21 +414,17 @@ private:
     const Lighting& backLight, bool shaded, Accumulator& result) const
   {
     const double transmittance = 1.0 - result.Alpha;
-    double fine[3], color[3];
-    this->Lit(front, alphaFront, frontLight, shaded, color);
-    for (int k = 0; k < 3; ++k)
-    {
-      fine[k] = alphaFront * color[k];
-    }
-    this->Composite(alphaFront, color, result);
+    double fine[3], emission[3], color[3];
+    this->Emission(front, alphaFront, frontLight, shaded, fine);
+    this->CompositeEmission(alphaFront, fine, result);
     if (!front.Opaque)
     {
-      this->Lit(back, alphaBack, backLight, shaded, color);
+      this->Emission(back, alphaBack, backLight, shaded, emission);
       for (int k = 0; k < 3; ++k)
       {
-        fine[k] += (1.0 - alphaFront) * alphaBack * color[k];
+        fine[k] += (1.0 - alphaFront) * emission[k];
       }
-      this->Composite(alphaBack, color, result);
+      this->CompositeEmission(alphaBack, emission, result);
     }
     const double left = front.Opaque ? 1.0 - alphaFront : (1.0 - alphaFront) * (1.0 - alphaBack);
     this->Lit(front.Opaque ? front.OpaqueColor : back.OpaqueColor,
@@ -419,11 +439,11 @@ private:
     {
       const double alphaWhole = -std::expm1(-part.Whole.Tau);
       double whole[3], opaque[3], difference[3];
-      this->Lit(part.Whole, alphaWhole, part.Light, shaded, whole);
+      this->Emission(part.Whole, alphaWhole, part.Light, shaded, whole);
       this->Lit(part.Whole.OpaqueColor, part.Light, shaded, opaque);
       for (int k = 0; k < 3; ++k)
       {
-        difference[k] = fine[k] - (alphaWhole * whole[k] + (1.0 - alphaWhole) * opaque[k]);
+        difference[k] = fine[k] - (whole[k] + (1.0 - alphaWhole) * opaque[k]);
       }
       RecordError(transmittance, 0.0, difference, ErrorShare, result);
     }
