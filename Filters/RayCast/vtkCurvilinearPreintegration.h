@@ -140,9 +140,9 @@ private:
   void AddSegment(
     double s0, double s1, int segment, const TransferFunction& transfer, Integrals& running);
   void FindSupport(const PiecewiseLinear<1>& opacity);
-  /// Linear without the opaque set.
-  Piece Transparent(
-    double sa, const Integrals& ia, double sb, const Integrals& ib, double length) const;
+  /// Linear without the opaque set, into piece (as made by Piece()).
+  void Transparent(double sa, const Integrals& ia, double sb, const Integrals& ib, double length,
+    Piece& piece) const;
   void FindOpaqueSet(const PiecewiseLinear<1>& opacity);
   /// The first scalar of the opaque set met going linearly from sa to sb, if any.
   bool FirstOpaque(double sa, double sb, double& s) const;

@@ -46,37 +46,53 @@ public:
 
   Value Evaluate(double x) const
   {
+    Value result;
+    this->Evaluate(x, result.data());
+    return result;
+  }
+
+  /// y(x) into out (Channels values): where the caller keeps it, with no copy of a value
+  /// just stored (in the integration's table look-up such a copy stalled 1% of a frame).
+  void Evaluate(double x, double* out) const
+  {
+    const Value* value = &this->Above;
     if (!(x >= this->X.front()))
     {
-      return this->Below;
+      value = &this->Below;
     }
-    if (x >= this->X.back())
+    else if (x < this->X.back())
     {
-      return x == this->X.back() ? this->Y.back() : this->Above;
+      // Clamped before the conversion: with extreme nodes (a span that overflows to inf,
+      // so a scale of 0) the position can be NaN, whose conversion to int is undefined.
+      // Any bucket is a correct start: the loops below find the segment.
+      const double position = (x - this->X.front()) * this->BucketScale;
+      const int bucket =
+        position >= 0.0 ? (position < Buckets ? static_cast<int>(position) : Buckets - 1) : 0;
+      std::size_t segment = this->BucketSegment[bucket];
+      while (segment > 0 && x < this->X[segment])
+      {
+        --segment; // x rounded into the next bucket
+      }
+      while (x >= this->X[segment + 1])
+      {
+        ++segment;
+      }
+      const double x0 = this->X[segment], x1 = this->X[segment + 1];
+      const double f = x1 > x0 ? (x - x0) / (x1 - x0) : 0.0;
+      for (int c = 0; c < Channels; ++c)
+      {
+        out[c] = this->Y[segment][c] + f * (this->Y[segment + 1][c] - this->Y[segment][c]);
+      }
+      return;
     }
-    // Clamped before the conversion: with extreme nodes (a span that overflows to inf, so
-    // a scale of 0) the position can be NaN, whose conversion to int is undefined. Any
-    // bucket is a correct start: the loops below find the segment.
-    const double position = (x - this->X.front()) * this->BucketScale;
-    const int bucket =
-      position >= 0.0 ? (position < Buckets ? static_cast<int>(position) : Buckets - 1) : 0;
-    std::size_t segment = this->BucketSegment[bucket];
-    while (segment > 0 && x < this->X[segment])
+    else if (x == this->X.back())
     {
-      --segment; // x rounded into the next bucket
+      value = &this->Y.back();
     }
-    while (x >= this->X[segment + 1])
-    {
-      ++segment;
-    }
-    const double x0 = this->X[segment], x1 = this->X[segment + 1];
-    const double f = x1 > x0 ? (x - x0) / (x1 - x0) : 0.0;
-    Value result;
     for (int c = 0; c < Channels; ++c)
     {
-      result[c] = this->Y[segment][c] + f * (this->Y[segment + 1][c] - this->Y[segment][c]);
+      out[c] = (*value)[c];
     }
-    return result;
   }
 
   /// Largest value of channel c over [low, high] (exact: maxima are at ends or nodes).
