@@ -335,8 +335,14 @@ FrameCounters RenderFrame(const std::vector<const BlockTracer*>& blocks,
   const std::function<bool(double)>& progress, bool& completed)
 {
   TileRenderer renderer(blocks, settings, image, fragments != nullptr);
+  // Progress is reported between bands of tiles, up to twenty a frame. Each band is a
+  // parallel loop whose threads wait for each other at its end, so it needs many tiles:
+  // with one tile a band (a 96 x 96 image has 36 tiles, as the mapper renders while the
+  // camera moves) only one thread worked. At least 32 whatever the thread count, so that
+  // how often progress is reported does not depend on the machine.
   const int tiles = renderer.NumberOfTiles();
-  const int band = std::max(1, tiles / 20);
+  const int bands = std::max(1, std::min(20, tiles / 32));
+  const int band = (tiles + bands - 1) / bands;
   int last = 0;
   while (last < tiles)
   {

@@ -43,7 +43,8 @@ int TestCurvilinearProgress(int, char*[])
   bool ok = true;
   TerrainScene scene;
   vtkNew<vtkCurvilinearRayCaster> caster;
-  scene.Configure(caster, 160);
+  // 400 tiles: frames report progress between bands of at least 32 tiles.
+  scene.Configure(caster, 320);
   Progress progress;
   vtkNew<vtkCallbackCommand> observer;
   observer->SetCallback(OnProgress);
