@@ -10,8 +10,10 @@
  * test of Woop, Benthin and Wald), where the ray is the Z axis and every grid point has
  * two offsets across it and the depth of its foot on it. There a face is pierced when the
  * ray passes on one side of its four (straight) edges, each edge's side being one 2-D
- * cross product of its projected ends, the same in every cell that shares the edge; the
- * pierced face's crossing is the inverse bilinear map of the origin, its depth the
+ * cross product of its projected ends, the same in every cell that shares the edge. A
+ * face whose edges do not enclose the ray but whose corners' convex hull does (a face
+ * curved across the ray) may be crossed twice, out into the neighbour and back: it is
+ * solved too. A face's crossing is the inverse bilinear map of the origin, its depth the
  * bilinear interpolation of the corners' depths. Where a face is too curved for its edges
  * to describe it and no crossing results, every face is tested with the exact ray/patch
  * test (IntersectPatchCoordinates). The crossing's patch coordinates give the parametric
@@ -181,7 +183,7 @@ public:
     for (int face = 0; face < 6; ++face)
     {
       PatchHit hits[2];
-      const int count = this->Pierces(face) ? this->SolveFace(face, hits) : 0;
+      const int count = this->MayCross(face) ? this->SolveFace(face, hits) : 0;
       for (int n = 0; n < count; ++n)
       {
         const double depth = hits[n].T;
@@ -205,9 +207,10 @@ public:
 
   /**
    * Finds where the ray leaves the current cell after Entry (into Exit): the earliest
-   * crossing after the entry of a face the ray pierces; of any face, by the exact test,
-   * when that gives none. False when no face is crossed after the entry (a degenerate cell
-   * seen edge-on, or rounding beside an edge).
+   * crossing after the entry of a face the ray may cross (MayCross; the entry face only
+   * where it may be crossed twice); of any face, by the exact test, when that gives none.
+   * False when no face is crossed after the entry (a degenerate cell seen edge-on, or
+   * rounding beside an edge).
    */
   bool FindExit()
   {
@@ -215,7 +218,8 @@ public:
     bool found = false;
     for (int face = 0; face < 6; ++face)
     {
-      if (face == this->Entry.Face || !this->Pierces(face))
+      if (face == this->Entry.Face ? this->Pierces(face) || !this->InHull(face)
+                                   : !this->MayCross(face))
       {
         continue;
       }
@@ -408,6 +412,46 @@ private:
     const unsigned forward = this->FaceForward[face], backward = this->FaceBackward[face];
     return ((this->NegativeEdges & forward) == 0 && (this->PositiveEdges & backward) == 0) ||
       ((this->PositiveEdges & forward) == 0 && (this->NegativeEdges & backward) == 0);
+  }
+
+  /**
+   * Whether the ray may cross face f: it pierces it (once), or passes inside the convex
+   * hull of the face's projected corners, which holds the whole patch, though outside its
+   * edges: then a face curved across the ray may be crossed twice (out into the neighbour
+   * and back), which the edges alone do not show.
+   */
+  bool MayCross(int face) const { return this->Pierces(face) || this->InHull(face); }
+
+  /**
+   * Whether the ray passes inside (or on) the convex hull of face f's projected corners:
+   * inside one of the four triangles of three corners, from the sides of the face's edges
+   * (Finish) and of its two diagonals. Without branches (a third of the cost with them).
+   */
+  bool InHull(int face) const
+  {
+    const int* c = this->FaceCorners[face];
+    const Point2& p0 = this->Projected[c[0]];
+    const Point2& p1 = this->Projected[c[1]];
+    const Point2& p2 = this->Projected[c[2]];
+    const Point2& p3 = this->Projected[c[3]];
+    const double d02 = p0.X * p2.Y - p0.Y * p2.X;
+    const double d13 = p1.X * p3.Y - p1.Y * p3.X;
+    const unsigned pos02 = d02 > 0.0, pos13 = d13 > 0.0;
+    const unsigned neg02 = d02 < 0.0, neg13 = d13 < 0.0;
+    // The loop c0 -> c1 -> c2 -> c3 -> c0 runs its first two edges forward, the others
+    // backward: a backward edge's sides swap.
+    const int* e = this->FaceEdge[face];
+    const unsigned plus = this->PositiveEdges, minus = this->NegativeEdges;
+    const unsigned pos01 = (plus >> e[0]) & 1u, neg01 = (minus >> e[0]) & 1u;
+    const unsigned pos12 = (plus >> e[1]) & 1u, neg12 = (minus >> e[1]) & 1u;
+    const unsigned pos23 = (minus >> e[2]) & 1u, neg23 = (plus >> e[2]) & 1u;
+    const unsigned pos30 = (minus >> e[3]) & 1u, neg30 = (plus >> e[3]) & 1u;
+    // Inside a triangle: its three edges (in order around it) not on both sides.
+    const unsigned t012 = (pos01 | pos12 | neg02) & (neg01 | neg12 | pos02);
+    const unsigned t023 = (pos02 | pos23 | pos30) & (neg02 | neg23 | neg30);
+    const unsigned t013 = (pos01 | pos13 | pos30) & (neg01 | neg13 | neg30);
+    const unsigned t123 = (pos12 | pos23 | neg13) & (neg12 | neg23 | pos13);
+    return (t012 & t023 & t013 & t123) == 0u;
   }
 
   /**

@@ -6,6 +6,7 @@ vtk_add_test_cxx(vtkCurvilinearVolumeRayCastCxxTests tests
   NO_VALID NO_OUTPUT NO_DATA
   TestCurvilinearBlocks.cxx
   TestCurvilinearBoundary.cxx
+  TestCurvilinearCellWalk.cxx
   TestCurvilinearConsistency.cxx
   TestCurvilinearConvergence.cxx
   TestCurvilinearErrors.cxx
