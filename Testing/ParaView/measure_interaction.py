@@ -10,7 +10,13 @@ the still frame time.
     pvpython measure_interaction.py [--frames N] [--size S]
 
 Environment: CURVILINEAR_PLUGIN, CURVILINEAR_SOURCE, PYTHONPATH with the build's python
-folder (scripts/measure-interaction.sh sets them).
+folder; the ParaView tests set the same (Testing/ParaView/CMakeLists.txt). From the
+source folder, with the build in build/:
+
+    plugins=build/lib/paraview-5.11/plugins
+    CURVILINEAR_PLUGIN=$plugins/CurvilinearVolumePlugin/CurvilinearVolumePlugin.so \
+      CURVILINEAR_SOURCE=. PYTHONPATH=build/python \
+      xvfb-run -a pvpython Testing/ParaView/measure_interaction.py
 """
 import argparse
 import os
