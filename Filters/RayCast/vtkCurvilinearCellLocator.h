@@ -460,6 +460,64 @@ private:
   int NearestPoint[3] = { 0, 0, 0 };
 };
 
+/**
+ * A cell locator with the located cell's scalar (its trilinear coefficients, or the cell's
+ * value in C[0]), loaded once per cell: what the marchers that locate every point they
+ * sample (the fixed-step marcher, the step integrator) read there.
+ */
+template <typename GridT>
+class ScalarLocator
+{
+public:
+  ScalarLocator(
+    const GridT& grid, const Bricks& bricks, LocatorStrategy strategy, LocatorCounters& counters)
+    : Grid(grid)
+    , Locator(grid, bricks, strategy, counters)
+  {
+  }
+
+  void Restart(long long hintCell) { this->Locator.Restart(hintCell); }
+
+  /// Finds the cell that holds p (CellLocator::Locate).
+  bool Locate(const Vec3& p) { return this->Locator.Locate(p); }
+
+  /// Whether the located cell is shown (not blanked); then its scalar is loaded.
+  bool Visible()
+  {
+    if (this->Grid.IsHidden(this->Locator.CellId))
+    {
+      return false;
+    }
+    if (this->Generation != this->Locator.CellGeneration)
+    {
+      this->Grid.LoadScalar(
+        this->Locator.Ijk[0], this->Locator.Ijk[1], this->Locator.Ijk[2], this->Scalar);
+      this->Generation = this->Locator.CellGeneration;
+    }
+    return true;
+  }
+
+  /// The scalar at the located point (of a Visible cell).
+  double Value() const
+  {
+    return this->Grid.ScalarAssociation == Association::Cells
+      ? this->Scalar.C[0]
+      : this->Scalar.Evaluate(this->Locator.R);
+  }
+
+  /// The world gradient of the scalar at the located point (of a Visible cell).
+  Vec3 Gradient() const
+  {
+    return WorldGradient(this->Locator.Geometry, this->Scalar, this->Locator.R);
+  }
+
+private:
+  const GridT& Grid;
+  CellLocator<GridT> Locator;
+  TrilinearScalar Scalar;
+  long long Generation = -1; // the locator's cell whose scalar is loaded
+};
+
 } // namespace vtkCurvilinear
 
 #endif

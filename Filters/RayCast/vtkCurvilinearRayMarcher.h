@@ -61,6 +61,13 @@ struct MarchSettings
 /// How many samples a stretch takes between two reads of the abort flag.
 constexpr long long AbortPollSamples = 256;
 
+/// Whether the frame's abort flag is set. Relaxed: the flag only asks to stop; nothing is
+/// published through it.
+inline bool AbortRequested(const MarchSettings& settings)
+{
+  return settings.Abort && settings.Abort->load(std::memory_order_relaxed);
+}
+
 /**
  * The number of equal steps of at most `step` that cut a stretch of `length`: at least 1;
  * 0 (the stretch is not sampled) where that would be more than 1e9 or is not a number, as
@@ -223,7 +230,7 @@ public:
       const long long m1 = std::min(n - 1, static_cast<long long>(std::floor(s1 / h - 0.5)));
       for (long long m = m0; m <= m1; ++m)
       {
-        if ((m - m0) % AbortPollSamples == 0 && this->AbortRequested())
+        if ((m - m0) % AbortPollSamples == 0 && AbortRequested(this->Settings))
         {
           result.Aborted = true;
           return true;
@@ -238,12 +245,6 @@ public:
   }
 
 private:
-  /// Relaxed: the flag only asks to stop; nothing is published through it.
-  bool AbortRequested() const
-  {
-    return this->Settings.Abort && this->Settings.Abort->load(std::memory_order_relaxed);
-  }
-
   /// Takes one sample; returns true when the ray is opaque enough to stop.
   bool Sample(const Vec3& p, Accumulator& result)
   {
@@ -252,18 +253,11 @@ private:
       return false;
     }
     ++this->Counters.Samples;
-    if (this->Grid.IsHidden(this->Locator.CellId))
+    if (!this->Locator.Visible())
     {
       return false;
     }
-    if (this->ScalarGeneration != this->Locator.CellGeneration)
-    {
-      this->Grid.LoadScalar(
-        this->Locator.Ijk[0], this->Locator.Ijk[1], this->Locator.Ijk[2], this->Scalar);
-      this->ScalarGeneration = this->Locator.CellGeneration;
-    }
-    const bool cellData = this->Grid.ScalarAssociation == Association::Cells;
-    const double s = cellData ? this->Scalar.C[0] : this->Scalar.Evaluate(this->Locator.R);
+    const double s = this->Locator.Value();
     if (std::isnan(s))
     {
       return false;
@@ -282,8 +276,10 @@ private:
     auto c = this->Transfer.Color.Evaluate(s);
     if (this->Settings.Shader)
     {
+      // Cell data is constant in each cell: no gradient.
+      const bool cellData = this->Grid.ScalarAssociation == Association::Cells;
       c = this->Settings.Shader->Shade(
-        c, this->WorldGradient(cellData), p, this->Settings.GradientScale);
+        c, cellData ? Vec3() : this->Locator.Gradient(), p, this->Settings.GradientScale);
     }
     const double weight = (1.0 - result.Alpha) * corrected;
     for (int k = 0; k < 3; ++k)
@@ -294,24 +290,11 @@ private:
     return result.Alpha >= this->Settings.TerminationThreshold;
   }
 
-  /// Gradient of the interpolated scalar in world space, through the inverse Jacobian at
-  /// the sample (zero for cell data, constant in each cell, and at singular points).
-  Vec3 WorldGradient(bool cellData) const
-  {
-    if (cellData)
-    {
-      return Vec3();
-    }
-    return vtkCurvilinear::WorldGradient(this->Locator.Geometry, this->Scalar, this->Locator.R);
-  }
-
   const GridT& Grid;
   const TransferFunction& Transfer;
   const MarchSettings& Settings;
   MarchCounters& Counters;
-  CellLocator<GridT> Locator;
-  TrilinearScalar Scalar;
-  long long ScalarGeneration = -1;
+  ScalarLocator<GridT> Locator;
   double Exponent = 1.0;
 };
 

@@ -41,8 +41,7 @@ class StepIntegrator
 public:
   StepIntegrator(const GridT& grid, const Bricks& bricks, const IntegrationSettings& integration,
     const MarchSettings& settings, MarchCounters& counters)
-    : Grid(grid)
-    , Integration(integration)
+    : Integration(integration)
     , Settings(settings)
     , Counters(counters)
     , Locator(grid, bricks, vtkCurvilinearRayCaster::CELL_WALK, counters.Locator)
@@ -81,7 +80,7 @@ public:
       for (long long m = std::max(0LL, m0); m <= m1; ++m)
       {
         // Every step: one may take hundreds of point locations (halvings, breaks).
-        if (this->AbortRequested())
+        if (AbortRequested(this->Settings))
         {
           result.Aborted = true;
           return true;
@@ -103,12 +102,6 @@ public:
   }
 
 private:
-  /// Relaxed: the flag only asks to stop; nothing is published through it.
-  bool AbortRequested() const
-  {
-    return this->Settings.Abort && this->Settings.Abort->load(std::memory_order_relaxed);
-  }
-
   /// Integrates the step of length h from depth ta, with the scalars at its ends.
   bool Step(double ta, double h, double sa, const Preintegration::Integrals& ia, double sb,
     const Preintegration::Integrals& ib, Accumulator& result)
@@ -135,41 +128,20 @@ private:
   bool Locate(double t)
   {
     const FramedRay& ray = *this->Ray;
-    if (!this->Locator.Locate(ray.GridOrigin + t * ray.GridDirection) ||
-      this->Grid.IsHidden(this->Locator.CellId))
-    {
-      return false;
-    }
-    if (this->ScalarGeneration != this->Locator.CellGeneration)
-    {
-      this->Grid.LoadScalar(
-        this->Locator.Ijk[0], this->Locator.Ijk[1], this->Locator.Ijk[2], this->Scalar);
-      this->ScalarGeneration = this->Locator.CellGeneration;
-    }
-    return true;
+    return this->Locator.Locate(ray.GridOrigin + t * ray.GridDirection) && this->Locator.Visible();
   }
 
   /// The scalar at depth t: NaN where no visible cell holds the point.
-  double ScalarAt(double t)
-  {
-    return this->Locate(t) ? this->Scalar.Evaluate(this->Locator.R) : std::nan("");
-  }
+  double ScalarAt(double t) { return this->Locate(t) ? this->Locator.Value() : std::nan(""); }
 
   /// The world gradient at depth t (zero where there is none).
-  Vec3 GradientAt(double t)
-  {
-    return this->Locate(t) ? WorldGradient(this->Locator.Geometry, this->Scalar, this->Locator.R)
-                           : Vec3();
-  }
+  Vec3 GradientAt(double t) { return this->Locate(t) ? this->Locator.Gradient() : Vec3(); }
 
-  const GridT& Grid;
   const IntegrationSettings& Integration;
   const MarchSettings& Settings;
   MarchCounters& Counters;
-  CellLocator<GridT> Locator;
+  ScalarLocator<GridT> Locator;
   PieceIntegrator Integrator;
-  TrilinearScalar Scalar;
-  long long ScalarGeneration = -1;
   const FramedRay* Ray = nullptr;
 };
 
