@@ -47,6 +47,8 @@ struct FramedRay
  * its exit: the parametric path through the two face points and, where the cell is not
  * affine, through the true position of the piece's middle, corrected onto the ray (to
  * 1e-10 of the cell's size) by chord iterations with the inverse Jacobian at the middle.
+ * The middle is found when a position first needs it: a piece taken whole on its
+ * first-order estimate (Estimate) needs none.
  */
 class PieceLocator
 {
@@ -61,25 +63,20 @@ public:
     , Tolerance(1e-10 * walk.Size)
     , Path{ entry.R, exit.R, Vec3() }
   {
-    const Vec3 straight = 0.5 * (entry.R + exit.R);
-    Vec3 residual = this->Residual(straight, 0.5);
-    this->Affine = !(MaxAbs(residual) > this->Tolerance);
+    const Vec3 straight = this->Path.At(0.5);
+    this->MiddleResidual = this->Residual(straight, 0.5);
+    this->Affine = !(MaxAbs(this->MiddleResidual) > this->Tolerance);
+    this->MiddleKnown = this->Affine;
     if (!this->Affine || gradients)
     {
       this->HasInverse = Invert(this->Geometry.Jacobian(straight), this->Inverse);
     }
-    Vec3 middle = straight;
-    this->MiddleFound =
-      this->Affine || (this->OnRay(middle, 0.5, residual) && MaxAbs(middle - straight) < 0.5);
-    if (!this->Affine && this->MiddleFound)
-    {
-      this->Path.Bend = middle - straight;
-    }
   }
 
   /// The parametric position at theta of the piece; found is false where none is.
-  Vec3 At(double theta, bool& found) const
+  Vec3 At(double theta, bool& found)
   {
+    this->FindMiddle();
     Vec3 r = this->Path.At(theta);
     found = theta == 0.0 || theta == 1.0 || this->Affine || (theta == 0.5 && this->MiddleFound);
     if (!found && theta != 0.5)
@@ -91,13 +88,43 @@ public:
   }
 
   /**
+   * The parametric position at theta to first order in the path's bend: the straight
+   * path's, moved by one chord step (exact where the cell is affine). Its error, second
+   * order in the bend, is enough to judge a piece, not to integrate it. Where the step is
+   * too long to trust, the position At finds.
+   */
+  Vec3 Estimate(double theta, bool& found)
+  {
+    const Vec3 straight = this->Path.At(theta);
+    found = true;
+    if (this->Affine || theta == 0.0 || theta == 1.0)
+    {
+      return straight;
+    }
+    if (this->HasInverse && !this->MiddleKnown)
+    {
+      const Vec3 step =
+        this->Inverse * (theta == 0.5 ? this->MiddleResidual : this->Residual(straight, theta));
+      if (MaxAbs(step) < 0.5)
+      {
+        return straight + step;
+      }
+    }
+    return this->At(theta, found);
+  }
+
+  /**
    * The parametric position at theta of the path through the piece's ends and middle, not
    * corrected onto the ray: off it by the path's third-order deviation, which moves a
    * gradient (linear in r for a trilinear field) by much less than the lighting's own
    * variation over the piece. Where lighting is all a position is for, the chord
    * iterations of At are not worth their cost (a tenth of a shaded frame).
    */
-  Vec3 Near(double theta) const { return this->Path.At(theta); }
+  Vec3 Near(double theta)
+  {
+    this->FindMiddle();
+    return this->Path.At(theta);
+  }
 
   /// The world gradient of scalar at r (zero where the Jacobian is singular): through the
   /// inverse Jacobian at r, which is the middle's where the cell is affine.
@@ -111,6 +138,24 @@ public:
   }
 
 private:
+  /// Finds the piece's middle on the ray once, and bends the path through it.
+  void FindMiddle()
+  {
+    if (this->MiddleKnown)
+    {
+      return;
+    }
+    this->MiddleKnown = true;
+    const Vec3 straight = this->Path.At(0.5);
+    Vec3 middle = straight;
+    this->MiddleFound =
+      this->OnRay(middle, 0.5, this->MiddleResidual) && MaxAbs(middle - straight) < 0.5;
+    if (this->MiddleFound)
+    {
+      this->Path.Bend = middle - straight;
+    }
+  }
+
   Vec3 Residual(const Vec3& r, double theta) const
   {
     return this->Ray.Origin + (this->T0 + theta * this->Length) * this->Ray.Direction -
@@ -165,7 +210,9 @@ private:
   const FramedRay& Ray;
   double T0, Length, Tolerance;
   PiecePath Path;
+  Vec3 MiddleResidual; // the ray's point at the middle minus the straight path's
   bool Affine = true;
+  bool MiddleKnown = true; // the middle has been looked for (or needs no search)
   bool MiddleFound = true; // the piece's middle is on the ray (the path passes through it)
   Mat3 Inverse;
   bool HasInverse = false;
@@ -487,6 +534,12 @@ private:
       }
       return false;
     }
+    auto estimateAt = [&](double theta)
+    {
+      bool found;
+      const Vec3 r = locate.Estimate(theta0 + theta * (theta1 - theta0), found);
+      return found ? scalar.Evaluate(r) : s0 + theta * (s1 - s0);
+    };
     auto gradientAt = [&](double theta)
     { return locate.Gradient(scalar, locate.Near(theta0 + theta * (theta1 - theta0))); };
     const FramedRay& ray = *this->Ray;
@@ -497,7 +550,7 @@ private:
     this->LastS = s1;
     this->LastIntegrals = table.At(s1);
     return this->Integrator.Trilinear(
-      s0, i0, s1, this->LastIntegrals, length, scalarAt, gradientAt, pointAt, result);
+      s0, i0, s1, this->LastIntegrals, length, scalarAt, estimateAt, gradientAt, pointAt, result);
   }
 
   const GridT& FrameGrid;

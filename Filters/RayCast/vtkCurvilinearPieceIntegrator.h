@@ -14,7 +14,10 @@
  * does over a sub-piece's range (narrow peaks, steps). What is left is the scalar's
  * deviation from linear, the attenuation inside a sub-piece (exact only where extinction
  * is smooth, so a part that contributes is first cut where the scalar meets the transfer
- * functions' breaks) and, shaded, the lighting's variation. That error is estimated per
+ * functions' breaks) and, shaded, the lighting's variation. Unshaded, a piece between two
+ * breaks is first judged whole, to first order from the scalar's deviation at its middle
+ * (TakeWhole): most pieces of smooth fields are taken so, without the halves' three table
+ * look-ups and two pre-integrated pieces. Otherwise the error is estimated per
  * sub-piece by comparing it with its two halves
  * (Richardson: the halves' error is a share of their difference, see ErrorShare), and a
  * sub-piece is halved again while the estimate, times
@@ -90,6 +93,8 @@ constexpr double ErrorShare = 0.5;
 /// Halvings of a piece, at most; and cuts at the transfer functions' breaks, at most (enough
 /// to reach each of a thousand breaks in its range).
 constexpr int MaximumDepth = 8;
+/// The largest optical depth of a piece taken whole on its first-order estimate.
+constexpr double MaximumLinearDepth = 0.25;
 constexpr int MaximumBreakCuts = 10;
 
 class PieceIntegrator
@@ -129,13 +134,14 @@ public:
   /**
    * Composites a piece of a trilinear field: `scalar(theta)` and, for shading,
    * `gradient(theta)` (world gradient) along it, from s0 at theta 0 to s1 at 1 (i0 and i1
-   * their Preintegration::At), `length` long. Returns true when the ray is opaque enough
-   * to stop.
+   * their Preintegration::At), `length` long; `estimate(theta)` is the scalar to first
+   * order, enough to judge the piece. Returns true when the ray is opaque enough to stop.
    */
-  template <typename ScalarAt, typename GradientAt, typename PointAt>
+  template <typename ScalarAt, typename EstimateAt, typename GradientAt, typename PointAt>
   bool Trilinear(double s0, const Preintegration::Integrals& i0, double s1,
     const Preintegration::Integrals& i1, double length, const ScalarAt& scalar,
-    const GradientAt& gradient, const PointAt& point, Accumulator& result) const
+    const EstimateAt& estimate, const GradientAt& gradient, const PointAt& point,
+    Accumulator& result) const
   {
     ++this->Counters.Pieces;
     const Preintegration& table = *this->Settings.Table;
@@ -150,6 +156,13 @@ public:
         this->Stages.Switch(stage);
       }
     };
+    // Unshaded, a piece that is linear enough is taken whole, its error estimated to first
+    // order from its middle; else (or shaded) it is compared with its halves.
+    bool stops = false;
+    if (!shaded && this->TakeWhole(s0, i0, s1, i1, length, estimate, result, stops))
+    {
+      return stops;
+    }
     Part* stack = this->Stack;
     int top = 0;
     {
@@ -263,6 +276,74 @@ private:
     int Depth;     // halvings
     int BreakCuts; // cuts at the transfer functions' breaks
   };
+
+  /**
+   * Composites the piece as one linear piece if that is within its share of the tolerance,
+   * judged from the scalar's deviation from linear at its middle (`estimate(0.5)`).
+   * Where the scalar stays inside one segment of the transfer functions, extinction and
+   * colour are smooth along the piece, so to first order the deviation, taken parabolic
+   * (4 theta (1 - theta) times the middle's), changes its optical depth by 2/3 L d times
+   * the slope of sigma (the secant of its end values Density, d the middle's deviation over
+   * the scalar's change) and its emission alike, less the light the change of depth absorbs
+   * inside it. What pre-integration leaves (the attenuation inside the piece, exact for
+   * constant extinction) is at most tau dtau dc / 120 there (dtau the change of L sigma
+   * along the piece, dc the colour's; measured for linear sigma and colour and tau up to 3)
+   * and counts in the decision with a tenfold margin. The piece is taken only where the estimate is
+   * reliable: the deviation at most a quarter of the scalar's change (so the middle stays in the
+   * segment) and an optical depth of at most MaximumLinearDepth (the first-order
+   * coupling with attenuation holds to a few percent). Returns false, having composited
+   * nothing, where it is not taken; stops says whether the ray is then opaque enough to
+   * stop.
+   */
+  template <typename EstimateAt>
+  bool TakeWhole(double s0, const Preintegration::Integrals& i0, double s1,
+    const Preintegration::Integrals& i1, double length, const EstimateAt& estimate,
+    Accumulator& result, bool& stops) const
+  {
+    const double ds = s1 - s0;
+    if (i0.Segment != i1.Segment || length > this->Settings.MaximumStep || !(std::fabs(ds) > 0.0))
+    {
+      return false;
+    }
+    ++this->Counters.Evaluations;
+    const double deviation = estimate(0.5) - 0.5 * (s0 + s1);
+    if (!(std::fabs(deviation) <= 0.25 * std::fabs(ds)))
+    {
+      return false;
+    }
+    const Preintegration::Piece whole = this->Settings.Table->Linear(s0, i0, s1, i1, length);
+    if (whole.Opaque || !(whole.Tau <= MaximumLinearDepth))
+    {
+      return false;
+    }
+    const double alpha = -std::expm1(-whole.Tau);
+    const double weight = (2.0 / 3.0) * length * deviation / ds;
+    const double depthChange = weight * (i1.Density[0] - i0.Density[0]);
+    double emissionChange[3], largest = std::fabs((1.0 - alpha) * depthChange), colorChange = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      emissionChange[k] =
+        weight * (i1.Density[k + 1] - i0.Density[k + 1]) * (1.0 - 0.5 * whole.Tau) -
+        0.5 * whole.Tau * whole.Color[k] * depthChange;
+      largest = std::max(largest, std::fabs(emissionChange[k]));
+      colorChange = std::max(colorChange, std::fabs(whole.ColorChange[k]));
+    }
+    const double attenuation =
+      whole.Tau * length * std::fabs(i1.Density[0] - i0.Density[0]) * colorChange / 12.0;
+    const double transmittance = 1.0 - result.Alpha;
+    const double budget =
+      this->Settings.Tolerance * (length / this->Settings.ReferenceLength + transmittance * alpha);
+    if (transmittance * (largest + attenuation) > budget)
+    {
+      return false;
+    }
+    ++this->Counters.SubPieces;
+    double emission[3];
+    this->Emission(whole, alpha, Lighting(), false, emission);
+    stops = this->CompositeEmission(alpha, emission, result);
+    RecordError(transmittance, depthChange, emissionChange, 1.0, result);
+    return true;
+  }
 
   /// Whether a part could contribute more than its length's share of the tolerance.
   bool Contributes(const Part& part, double length, const Accumulator& result) const

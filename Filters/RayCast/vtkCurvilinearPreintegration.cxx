@@ -95,6 +95,13 @@ inline double Hermite(double theta, double v0, double v1, double d0, double d1)
   return (2 * t3 - 3 * t2 + 1) * v0 + (t3 - 2 * t2 + theta) * d0 + (3 * t2 - 2 * t3) * v1 +
     (t3 - t2) * d1;
 }
+
+/// The slope (per unit theta) of Hermite(theta, v0, v1, d0, d1).
+inline double HermiteSlope(double theta, double v0, double v1, double d0, double d1)
+{
+  const double t2 = theta * theta;
+  return 6.0 * (t2 - theta) * (v0 - v1) + (3 * t2 - 4 * theta + 1) * d0 + (3 * t2 - 2 * theta) * d1;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -405,6 +412,7 @@ Preintegration::Integrals Preintegration::At(double s) const
     {
       out.Emission[c] = below * this->BelowIntegrand[c + 1];
     }
+    std::copy(this->BelowIntegrand, this->BelowIntegrand + 4, out.Density);
     return out;
   }
   if (s >= this->High)
@@ -416,6 +424,7 @@ Preintegration::Integrals Preintegration::At(double s) const
     {
       out.Emission[c] = this->AtHigh.Emission[c] + above * this->AboveIntegrand[c + 1];
     }
+    std::copy(this->AboveIntegrand, this->AboveIntegrand + 4, out.Density);
     return out;
   }
   const double position = (s - this->Low) * this->BucketScale;
@@ -438,6 +447,12 @@ Preintegration::Integrals Preintegration::At(double s) const
   {
     out.Emission[c] =
       Hermite(theta, in.Value0[c + 1], in.Value1[c + 1], in.Slope0[c + 1], in.Slope1[c + 1]);
+  }
+  const double perScalar = 1.0 / in.Width;
+  for (int c = 0; c < 4; ++c)
+  {
+    out.Density[c] =
+      perScalar * HermiteSlope(theta, in.Value0[c], in.Value1[c], in.Slope0[c], in.Slope1[c]);
   }
   return out;
 }

@@ -121,7 +121,8 @@ private:
     };
     auto gradientAt = [&](double theta) { return this->GradientAt(ta + theta * h); };
     auto pointAt = [&](double theta) { return ray.Origin + (ta + theta * h) * ray.Direction; };
-    return this->Integrator.Trilinear(sa, ia, sb, ib, h, scalarAt, gradientAt, pointAt, result);
+    return this->Integrator.Trilinear(
+      sa, ia, sb, ib, h, scalarAt, scalarAt, gradientAt, pointAt, result);
   }
 
   /// Locates the ray's point at depth t; false where no cell holds it.

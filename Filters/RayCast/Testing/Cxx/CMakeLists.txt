@@ -11,6 +11,7 @@ vtk_add_test_cxx(vtkCurvilinearVolumeRayCastCxxTests tests
   TestCurvilinearConvergence.cxx
   TestCurvilinearErrors.cxx
   TestCurvilinearLinearField.cxx
+  TestCurvilinearPieceIntegrator.cxx
   TestCurvilinearPieceLocator.cxx
   TestCurvilinearProgress.cxx
   TestCurvilinearSlab.cxx

@@ -54,7 +54,7 @@ bool TestDistortedCell()
   ray.Direction = Normalized(to - from);
   entry.T = 0.0;
   exit.T = Norm(to - from);
-  const PieceLocator locate(cell, ray, entry, exit, false);
+  PieceLocator locate(cell, ray, entry, exit, false);
   bool ok = true;
   for (int n = 1; n < 20; ++n)
   {
@@ -70,11 +70,65 @@ bool TestDistortedCell()
   }
   return ok;
 }
+/**
+ * The first-order middle (Estimate, which judges pieces taken whole) of a piece across a
+ * unit cell whose corners are moved by epsilon times fixed offsets: one chord step from the
+ * straight path's middle, off the middle found on the ray by the map's nonlinearity
+ * (order epsilon) times the step squared (order epsilon^2), so an eighth when epsilon
+ * halves, while the bend itself is of first order.
+ */
+bool TestFirstOrderMiddle()
+{
+  const Vec3 offsets[8] = { Vec3(0.3, -0.2, 0.1), Vec3(-0.1, 0.4, 0.2), Vec3(0.2, 0.1, -0.3),
+    Vec3(-0.4, -0.1, 0.2), Vec3(0.1, 0.3, 0.4), Vec3(-0.2, -0.3, 0.1), Vec3(0.4, 0.2, -0.1),
+    Vec3(0.1, -0.4, -0.2) };
+  double previous = 0.0;
+  bool ok = true;
+  for (int level = 0; level < 4; ++level)
+  {
+    const double epsilon = 0.2 / (1 << level);
+    Vec3 corners[8];
+    for (int c = 0; c < 8; ++c)
+    {
+      corners[c] = Vec3(c & 1, (c >> 1) & 1, (c >> 2) & 1) + epsilon * offsets[c];
+    }
+    OneCell cell;
+    cell.Map.SetCorners(corners);
+    cell.Size = cell.Map.Size();
+    PieceEnd entry, exit;
+    entry.R = Vec3(0.0, 0.3, 0.2);
+    exit.R = Vec3(1.0, 0.8, 0.7);
+    const Vec3 from = cell.Map.Evaluate(entry.R), to = cell.Map.Evaluate(exit.R);
+    FramedRay ray;
+    ray.Origin = from;
+    ray.Direction = Normalized(to - from);
+    entry.T = 0.0;
+    exit.T = Norm(to - from);
+    PieceLocator locate(cell, ray, entry, exit, false);
+    bool estimated = false, found = false;
+    const Vec3 estimate = locate.Estimate(0.5, estimated);
+    const Vec3 middle = locate.At(0.5, found);
+    const double error = MaxAbs(estimate - middle);
+    const double bend = MaxAbs(middle - 0.5 * (entry.R + exit.R));
+    ok &= Expect(estimated && found && bend > 0.01 * epsilon,
+      "epsilon " + std::to_string(epsilon) + ": middle found, bent by " + std::to_string(bend));
+    if (level > 0)
+    {
+      const double ratio = previous / error;
+      ok &= Expect(ratio > 6.0 && ratio < 10.0,
+        "epsilon " + std::to_string(epsilon) + ": estimate off by " + std::to_string(error) + ", " +
+          std::to_string(ratio) + " times less than at twice the distortion");
+    }
+    previous = error;
+  }
+  return ok;
+}
 } // namespace
 
 int TestCurvilinearPieceLocator(int, char*[])
 {
-  const bool ok = TestDistortedCell();
+  bool ok = TestDistortedCell();
+  ok &= TestFirstOrderMiddle();
   std::cout << (ok ? "piece locator: every position found" : "piece locator: FAILED") << "\n";
   return ok ? 0 : 1;
 }
