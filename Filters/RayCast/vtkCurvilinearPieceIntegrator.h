@@ -288,12 +288,12 @@ private:
    * inside it. What pre-integration leaves (the attenuation inside the piece, exact for
    * constant extinction) is at most tau dtau dc / 120 there (dtau the change of L sigma
    * along the piece, dc the colour's; measured for linear sigma and colour and tau up to 3)
-   * and counts in the decision with a tenfold margin. The piece is taken only where the estimate is
-   * reliable: the deviation at most a quarter of the scalar's change (so the middle stays in the
-   * segment) and an optical depth of at most MaximumLinearDepth (the first-order
-   * coupling with attenuation holds to a few percent). Returns false, having composited
-   * nothing, where it is not taken; stops says whether the ray is then opaque enough to
-   * stop.
+   * and counts in the decision with a tenfold margin. The piece is taken only where the
+   * estimate is reliable: the deviation at most a quarter of the scalar's change (so the
+   * middle stays in the segment) and an optical depth of at most MaximumLinearDepth (the
+   * first-order coupling with attenuation holds to a few percent). Returns false, having
+   * composited nothing, where it is not taken; stops says whether the ray is then opaque
+   * enough to stop.
    */
   template <typename EstimateAt>
   bool TakeWhole(double s0, const Preintegration::Integrals& i0, double s1,

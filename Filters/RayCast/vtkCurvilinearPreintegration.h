@@ -51,8 +51,9 @@ public:
     double Sigma = 0.0;
     double Emission[3] = { 0.0, 0.0, 0.0 };
     double Color[3] = { 0.0, 0.0, 0.0 }; // the colour at the scalar itself
-    /// The antiderivatives' slopes there: sigma and sigma c (r, g, b), one-sided inside
-    /// Segment at a break.
+    /// The antiderivatives' slopes there: sigma and sigma c (r, g, b), from the table's
+    /// interval holding the scalar (at a break, the segment's above it, also in AtBreak's
+    /// below: pieces ending at a break are not taken whole, see PieceIntegrator).
     double Density[4] = { 0.0, 0.0, 0.0, 0.0 };
     /// Which stretch between the transfer functions' breaks (PiecewiseLinear::Breaks) the
     /// scalar is in (-1 below the first break, the number of stretches above the last).

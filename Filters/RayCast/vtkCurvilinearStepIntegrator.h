@@ -58,6 +58,7 @@ public:
     Accumulator& result)
   {
     this->Ray = &ray;
+    this->LastDepth = std::nan("");
     const double length = interval.T1 - interval.T0;
     const long long n = StepCount(length, this->Settings.Step);
     if (n == 0)
@@ -132,8 +133,19 @@ private:
     return this->Locator.Locate(ray.GridOrigin + t * ray.GridDirection) && this->Locator.Visible();
   }
 
-  /// The scalar at depth t: NaN where no visible cell holds the point.
-  double ScalarAt(double t) { return this->Locate(t) ? this->Locator.Value() : std::nan(""); }
+  /**
+   * The scalar at depth t: NaN where no visible cell holds the point. The last one is
+   * kept: a step not taken whole asks again for its middle's.
+   */
+  double ScalarAt(double t)
+  {
+    if (t != this->LastDepth)
+    {
+      this->LastDepth = t;
+      this->LastScalar = this->Locate(t) ? this->Locator.Value() : std::nan("");
+    }
+    return this->LastScalar;
+  }
 
   /// The world gradient at depth t (zero where there is none).
   Vec3 GradientAt(double t) { return this->Locate(t) ? this->Locator.Gradient() : Vec3(); }
@@ -144,6 +156,7 @@ private:
   ScalarLocator<GridT> Locator;
   PieceIntegrator Integrator;
   const FramedRay* Ray = nullptr;
+  double LastDepth = std::nan(""), LastScalar = std::nan(""); // ScalarAt's last
 };
 
 } // namespace vtkCurvilinear

@@ -28,6 +28,18 @@ struct OneCell
   const TrilinearGeometry& Geometry() const { return this->Map; }
 };
 
+/// The straight ray through the cell's points at entry.R and exit.R, with their depths set.
+FramedRay RayThrough(const OneCell& cell, PieceEnd& entry, PieceEnd& exit)
+{
+  const Vec3 from = cell.Map.Evaluate(entry.R), to = cell.Map.Evaluate(exit.R);
+  FramedRay ray;
+  ray.Origin = from;
+  ray.Direction = Normalized(to - from);
+  entry.T = 0.0;
+  exit.T = Norm(to - from);
+  return ray;
+}
+
 bool TestDistortedCell()
 {
   // Corners in binary order (i fastest), from combxyz.bin.
@@ -48,12 +60,7 @@ bool TestDistortedCell()
   entry.Face = 1;
   exit.R = Vec3(0.01373622, 0.85850093, 1.0);
   exit.Face = 5;
-  const Vec3 from = cell.Map.Evaluate(entry.R), to = cell.Map.Evaluate(exit.R);
-  FramedRay ray;
-  ray.Origin = from;
-  ray.Direction = Normalized(to - from);
-  entry.T = 0.0;
-  exit.T = Norm(to - from);
+  const FramedRay ray = RayThrough(cell, entry, exit);
   PieceLocator locate(cell, ray, entry, exit, false);
   bool ok = true;
   for (int n = 1; n < 20; ++n)
@@ -98,12 +105,7 @@ bool TestFirstOrderMiddle()
     PieceEnd entry, exit;
     entry.R = Vec3(0.0, 0.3, 0.2);
     exit.R = Vec3(1.0, 0.8, 0.7);
-    const Vec3 from = cell.Map.Evaluate(entry.R), to = cell.Map.Evaluate(exit.R);
-    FramedRay ray;
-    ray.Origin = from;
-    ray.Direction = Normalized(to - from);
-    entry.T = 0.0;
-    exit.T = Norm(to - from);
+    const FramedRay ray = RayThrough(cell, entry, exit);
     PieceLocator locate(cell, ray, entry, exit, false);
     bool estimated = false, found = false;
     const Vec3 estimate = locate.Estimate(0.5, estimated);
